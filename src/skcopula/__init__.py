@@ -7,9 +7,9 @@ pre-processing is :class:`LowPassResampler`.
 
 __version__ = "0.1.0"
 
-# from .classification import CopulaTemplateClassifier
+from .classification import CopulaTemplateClassifier
 from .dependence import dependence_matrix, spearman_matrix
-# from .preprocessing import LowPassResampler
+from .preprocessing import LowPassResampler
 
 __all__ = [
     "CopulaTemplateClassifier",

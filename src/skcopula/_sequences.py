@@ -15,6 +15,7 @@ np.ndarray)``.
 import numbers
 
 import numpy as np
+from sklearn.utils.multiclass import type_of_target
 
 __all__ = [
     "check_motions",
@@ -287,7 +288,7 @@ def validate_motions(estimator, X, *, reset, **kwargs):
 
 
 def check_sequence_labels(y, n_motions, *, name="y"):
-    """Validate labels for ``n_motions`` motions and return a 1-D array.
+    """Validate class labels for ``n_motions`` motions; return a 1-D array.
 
     Examples
     --------
@@ -307,6 +308,8 @@ def check_sequence_labels(y, n_motions, *, name="y"):
         raise ValueError(
             f"{name} has {y.shape[0]} labels, but X holds {n_motions} motions."
         )
+    if y.shape[0] == 0:
+        raise ValueError(f"{name} is empty.")
     if y.dtype.kind == "f" and not np.isfinite(y).all():
         raise ValueError(f"{name} contains NaN or infinity.")
     if y.dtype.kind == "O" and any(
@@ -315,4 +318,13 @@ def check_sequence_labels(y, n_motions, *, name="y"):
         for v in y
     ):
         raise ValueError(f"{name} contains NaN or infinity.")
+    # type_of_target, not check_classification_targets: the latter warns when
+    # most labels are unique, which one motion per class (the paper's
+    # protocol) always is.
+    target_type = type_of_target(y, input_name=name)
+    if target_type not in ("binary", "multiclass"):
+        raise ValueError(
+            f"{name} must hold class labels (integers or strings); got target "
+            f"type {target_type!r}. Continuous values cannot be classes."
+        )
     return y
