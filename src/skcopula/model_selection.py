@@ -372,7 +372,9 @@ class HeldOutClassSplit(BaseCrossValidator):
             )
         _check_class_sizes(classes, counts, self.n_splits, self.n_train)
         rng = check_random_state(self.random_state)
-        order = rng.permutation(classes.size) if self.shuffle else np.arange(classes.size)
+        order = (
+            rng.permutation(classes.size) if self.shuffle else np.arange(classes.size)
+        )
         indices = np.arange(y_encoded.shape[0])
         masks = _train_masks(
             y_encoded, classes.size, self.n_splits, self.n_train, self.shuffle, rng
