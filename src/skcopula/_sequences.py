@@ -71,10 +71,7 @@ def _as_float_motion(motion, index, name):
 
 def _check_finite(arr, where, allow_nan):
     """Raise a ValueError naming ``where`` if ``arr`` holds NaN or infinity."""
-    if allow_nan:
-        bad = np.isinf(arr)
-    else:
-        bad = ~np.isfinite(arr)
+    bad = np.isinf(arr) if allow_nan else ~np.isfinite(arr)
     if bad.any():
         pos = np.argwhere(bad)[0]
         value = arr[tuple(pos)]
@@ -168,8 +165,7 @@ def check_motions(X, *, min_frames=2, allow_nan=False, name="X"):
         X = list(X)
     if not isinstance(X, list | tuple):
         raise TypeError(
-            f"{name} must be a 3-D array or a list of 2-D motions; got "
-            f"{_describe(X)}."
+            f"{name} must be a 3-D array or a list of 2-D motions; got {_describe(X)}."
         )
     if len(X) == 0:
         raise ValueError(f"{name} holds zero motions; at least one is needed.")
@@ -204,9 +200,8 @@ def check_motions(X, *, min_frames=2, allow_nan=False, name="X"):
         motions.append(arr)
 
     feature_names = None
-    if all_frames and columns0 is not None:
-        if all(isinstance(c, str) for c in columns0):
-            feature_names = np.asarray(columns0, dtype=object)
+    if all_frames and all(isinstance(c, str) for c in columns0):
+        feature_names = np.asarray(columns0, dtype=object)
 
     lengths = {m.shape[0] for m in motions}
     if len(lengths) == 1:
@@ -278,12 +273,15 @@ def validate_motions(estimator, X, *, reset, **kwargs):
             f"{estimator.n_features_in_} channels."
         )
     fitted_names = getattr(estimator, "feature_names_in_", None)
-    if fitted_names is not None and names is not None:
-        if list(names) != list(fitted_names):
-            raise ValueError(
-                "The channel names of X differ from those seen in fit: got "
-                f"{list(names)!r}, expected {list(fitted_names)!r}."
-            )
+    if (
+        fitted_names is not None
+        and names is not None
+        and list(names) != list(fitted_names)
+    ):
+        raise ValueError(
+            "The channel names of X differ from those seen in fit: got "
+            f"{list(names)!r}, expected {list(fitted_names)!r}."
+        )
     return motions
 
 
@@ -313,7 +311,8 @@ def check_sequence_labels(y, n_motions, *, name="y"):
     if y.dtype.kind == "f" and not np.isfinite(y).all():
         raise ValueError(f"{name} contains NaN or infinity.")
     if y.dtype.kind == "O" and any(
-        isinstance(v, numbers.Real) and not isinstance(v, numbers.Integral)
+        isinstance(v, numbers.Real)
+        and not isinstance(v, numbers.Integral)
         and not np.isfinite(v)
         for v in y
     ):

@@ -146,7 +146,13 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
     }
 
     def __init__(
-        self, *, measure="spearman", t=2.0, alpha=None, unknown_label="auto", n_jobs=None
+        self,
+        *,
+        measure="spearman",
+        t=2.0,
+        alpha=None,
+        unknown_label="auto",
+        n_jobs=None,
     ):
         self.measure = measure
         self.t = t

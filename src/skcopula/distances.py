@@ -81,9 +81,7 @@ def tnorm_distances(U, P, t=2.0):
         elif t == 2:
             out[start : start + step] = np.sqrt(np.einsum("ncj,ncj->nc", diff, diff))
         else:
-            out[start : start + step] = np.power(
-                np.power(diff, t).sum(axis=2), 1.0 / t
-            )
+            out[start : start + step] = np.power(np.power(diff, t).sum(axis=2), 1.0 / t)
     return out
 
 

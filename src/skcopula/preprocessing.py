@@ -152,11 +152,7 @@ def resample(X, n_points, *, method="equal_interval"):
         raise ValueError(
             f"method must be 'equal_interval' or 'linear'; got {method!r}."
         )
-    if (
-        not isinstance(n_points, Integral)
-        or isinstance(n_points, bool)
-        or n_points < 2
-    ):
+    if not isinstance(n_points, Integral) or isinstance(n_points, bool) or n_points < 2:
         raise ValueError(f"n_points must be an integer >= 2; got {n_points!r}.")
     if isinstance(motions, np.ndarray) and method == "equal_interval":
         return motions[:, _equal_interval_positions(motions.shape[1], n_points)]
@@ -304,4 +300,3 @@ class LowPassResampler(TransformerMixin, BaseEstimator):
         tags.input_tags.three_d_array = True
         tags.transformer_tags.preserves_dtype = ["float64"]
         return tags
-
