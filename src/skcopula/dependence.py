@@ -1,25 +1,56 @@
 """Copula dependence matrices of motions: the rank engine.
 
-Every function here takes one motion ``(n_frames, n_channels)`` and returns an
+Every measure here takes one motion ``(n_frames, n_channels)`` and returns an
 ``(n_channels, n_channels)`` matrix, or a collection of motions (see the data
 contract in :mod:`skcopula._sequences`) and returns ``(n_motions, n_channels,
-n_channels)``. Motions of the same length are computed in one batch.
+n_channels)``. Motions of the same length are computed in one batch; a list of
+motions of different lengths is grouped by length.
 
-Conventions shared by every measure:
+The four measures are the copula measures of concordance the paper names
+(Spearman's rho, Kendall's tau, Gini's gamma and Blomqvist's beta), in their
+sample versions (Nelsen, 2006, Ch. 5). Conventions shared by every measure:
 
-* ties get mid-ranks (average ranks), as :func:`scipy.stats.spearmanr`;
+* ties are the normal case (quantised sensors). Rank-based measures use
+  mid-ranks (average ranks), as :func:`scipy.stats.spearmanr`; Kendall's tau
+  is tau-b, as :func:`scipy.stats.kendalltau`; Blomqvist's beta leaves out
+  the frames that lie on a median;
 * a channel that is constant within a motion carries no dependence
   information: its off-diagonal entries are 0 and its diagonal entry is 1;
 * the result is symmetric, has a unit diagonal, lies in [-1, 1] and is never
   NaN.
+
+The literal construction of the paper, the empirical copula (eq. 5), its
+frequency (eq. 6) and Spearman's rho computed from it (eq. 8), is kept as a
+reference implementation (:func:`empirical_copula`, :func:`copula_frequency`,
+:func:`spearman_from_copula`). It costs O(n^3) per pair of channels and is
+meant for tests and benchmarks, not for use.
+
+References
+----------
+.. [1] R. B. Nelsen, *An Introduction to Copulas*, 2nd ed., Springer, 2006.
+.. [2] N. Blomqvist, "On a measure of dependence between two random
+   variables", *Ann. Math. Statist.* 21(4), 593-600, 1950.
 """
 
 import numpy as np
-from scipy.stats import rankdata
 
 from ._sequences import check_motions
 
-__all__ = ["dependence_matrix", "spearman_matrix", "MEASURES"]
+__all__ = [
+    "MEASURES",
+    "blomqvist_matrix",
+    "copula_frequency",
+    "dependence_matrix",
+    "empirical_copula",
+    "gini_matrix",
+    "kendall_matrix",
+    "spearman_from_copula",
+    "spearman_matrix",
+]
+
+# Upper bound (bytes) of the temporary arrays of the O(T^2) and O(m^2 T)
+# kernels; batches are cut into chunks of motions that fit.
+_CHUNK_BYTES = 1 << 25
 
 
 def _as_batches(X):
@@ -54,39 +85,90 @@ def _apply(X, kernel):
     return out[0] if single else out
 
 
-def _correlation_of_ranks(R):
-    """Pearson correlation of the rank columns of each motion in a 3-D batch.
+def _chunks(n_motions, bytes_per_motion):
+    """Yield slices of motions whose temporaries stay under ``_CHUNK_BYTES``."""
+    step = max(1, _CHUNK_BYTES // max(1, bytes_per_motion))
+    for start in range(0, n_motions, step):
+        yield slice(start, min(start + step, n_motions))
 
-    Constant columns (all ranks equal) get 0 off the diagonal and 1 on it.
-    Mid-ranks are half-integers, so a non-constant column has a sum of squared
-    deviations of at least 1/2 and the test below is exact.
+
+def _centred_midranks(batch):
+    """Mid-ranks minus their mean, channel-major: ``(n, m, T)`` -> ``(n, m, T)``.
+
+    One ``argsort`` of the whole batch. In sorted order a run of equal values
+    (a tie group) occupies positions ``start .. start + count - 1`` and every
+    member gets the mid-rank ``start + (count - 1) / 2``; the result is
+    scattered back to the original frame order. Mid-ranks are half-integers
+    and so is their mean ``(T - 1) / 2`` (0-based), hence every value here is
+    exact in float64.
     """
-    Z = R - R.mean(axis=1, keepdims=True)
-    cov = np.matmul(Z.transpose(0, 2, 1), Z)
-    var = np.einsum("nii->ni", cov).copy()
-    constant = var < 0.25
-    std = np.sqrt(np.where(constant, 1.0, var))
-    corr = cov / std[:, :, np.newaxis] / std[:, np.newaxis, :]
-    corr[np.broadcast_to(constant[:, :, np.newaxis], corr.shape)] = 0.0
-    corr[np.broadcast_to(constant[:, np.newaxis, :], corr.shape)] = 0.0
-    np.clip(corr, -1.0, 1.0, out=corr)
-    diag = np.arange(corr.shape[1])
-    corr[:, diag, diag] = 1.0
-    return corr
+    values = np.ascontiguousarray(batch.transpose(0, 2, 1))
+    n_frames = values.shape[-1]
+    size = values.size
+    order = np.argsort(values, axis=-1)
+    row_start = np.arange(0, size, n_frames).reshape(values.shape[:-1] + (1,))
+    flat_order = (order + row_start).ravel()
+    sorted_values = values.ravel()[flat_order]
+    new_group = np.empty(size, dtype=bool)
+    np.not_equal(sorted_values[1:], sorted_values[:-1], out=new_group[1:])
+    new_group[::n_frames] = True
+    ranks = np.empty(size)
+    if new_group.all():  # no ties: the ordinal rank is the mid-rank
+        ranks[flat_order] = np.tile(
+            np.arange(n_frames) - (n_frames - 1) / 2, size // n_frames
+        )
+        return ranks.reshape(values.shape)
+    starts = np.flatnonzero(new_group)
+    counts = np.diff(starts, append=size)
+    # Mid-ranks as positions in the flattened batch, then shifted per row.
+    ranks[flat_order] = np.repeat(starts + (counts - 1) * 0.5, counts)
+    ranks = ranks.reshape(values.shape)
+    ranks -= row_start + (n_frames - 1) / 2
+    return ranks
+
+
+def _normalised_gram(gram, weights):
+    """``gram_ij / sqrt(weights_i * weights_j)`` with the shared conventions.
+
+    ``weights`` is ``(n, m)``, zero for a constant channel. Entries of a
+    constant channel become 0 off the diagonal, the diagonal becomes 1, and
+    rounding is clipped to [-1, 1].
+    """
+    constant = weights <= 0
+    weights = np.where(constant, 1.0, weights)
+    out = gram / np.sqrt(weights[:, :, np.newaxis] * weights[:, np.newaxis, :])
+    out[np.broadcast_to(constant[:, :, np.newaxis], out.shape)] = 0.0
+    out[np.broadcast_to(constant[:, np.newaxis, :], out.shape)] = 0.0
+    np.clip(out, -1.0, 1.0, out=out)
+    diag = np.arange(out.shape[1])
+    out[:, diag, diag] = 1.0
+    return out
 
 
 def _spearman_batch(batch):
-    ranks = rankdata(batch, method="average", axis=1)
-    return _correlation_of_ranks(ranks)
+    ranks = _centred_midranks(batch)
+    cov = np.matmul(ranks, ranks.transpose(0, 2, 1))
+    # Sums of products of half-integers: exact, so a constant channel has a
+    # variance of exactly 0 and any other one of at least 1/2.
+    return _normalised_gram(cov, np.einsum("nii->ni", cov))
 
 
 def spearman_matrix(X):
-    """Spearman's rho between every pair of channels of each motion.
+    r"""Spearman's rho between every pair of channels of each motion.
 
-    Spearman's rho is the Pearson correlation of mid-ranks. Without ties it
-    equals the empirical-copula form of eq. 8 of the paper exactly; with ties
-    (quantised sensors) it stays in [-1, 1], where eq. 8 read literally does
-    not.
+    The sample version of Spearman's rho with mid-ranks: the Pearson
+    correlation of the average ranks :math:`R_k, S_k` of the frames,
+
+    .. math::
+
+        \rho_n = \frac{\sum_k (R_k - \bar R)(S_k - \bar S)}
+                      {\sqrt{\sum_k (R_k - \bar R)^2 \sum_k (S_k - \bar S)^2}},
+
+    as :func:`scipy.stats.spearmanr`. Without ties it equals the paper's
+    empirical-copula form (eq. 8; Nelsen 2006, Sec. 5.6) and the classic
+    :math:`1 - 6 \sum d_k^2 / (n (n^2 - 1))` exactly; with ties it stays in
+    [-1, 1], where eq. 8 read literally does not (see
+    :func:`spearman_from_copula`).
 
     Parameters
     ----------
@@ -96,12 +178,18 @@ def spearman_matrix(X):
     Returns
     -------
     rho : ndarray of shape (n_channels, n_channels) or (n_motions, n_channels, n_channels)
-        Symmetric, unit diagonal. A constant channel has zero rho with every
-        other channel.
+        Symmetric, unit diagonal, in [-1, 1]. A constant channel has zero rho
+        with every other channel.
 
     See Also
     --------
     dependence_matrix : Dispatch on the name of a measure.
+    spearman_from_copula : The literal eq. 5-8 construction for one pair.
+
+    References
+    ----------
+    R. B. Nelsen, *An Introduction to Copulas*, 2nd ed., Springer, 2006,
+    Sec. 5.1.2 and 5.6.
 
     Examples
     --------
@@ -116,7 +204,228 @@ def spearman_matrix(X):
     return _apply(X, _spearman_batch)
 
 
-MEASURES = {"spearman": spearman_matrix}
+def _kendall_batch(batch):
+    n, n_frames, m = batch.shape
+    out = np.empty((n, m, m))
+    for part in _chunks(n, 8 * n_frames * m):
+        values = batch[part]
+        gram = np.zeros((values.shape[0], m, m))
+        signs = np.empty((values.shape[0], n_frames - 1, m))
+        # Every pair of frames (k, k + lag) once: one vectorised block per lag.
+        for lag in range(1, n_frames):
+            block = signs[:, : n_frames - lag]
+            np.subtract(values[:, lag:], values[:, :-lag], out=block)
+            np.sign(block, out=block)
+            gram += np.matmul(block.transpose(0, 2, 1), block)
+        # gram is exact (integer counts); its diagonal is the number of pairs
+        # not tied in each channel, zero only for a constant channel.
+        out[part] = _normalised_gram(gram, np.einsum("nii->ni", gram))
+    return out
+
+
+def kendall_matrix(X):
+    r"""Kendall's tau-b between every pair of channels of each motion.
+
+    For two channels over the :math:`n_0 = T (T - 1) / 2` pairs of frames
+    :math:`k < l`, with :math:`P` concordant pairs, :math:`Q` discordant pairs,
+    :math:`U` pairs tied in the first channel only and :math:`V` in the second
+    only,
+
+    .. math::
+
+        \tau_b = \frac{P - Q}{\sqrt{(P + Q + U)(P + Q + V)}}
+               = \frac{\sum_{k<l} s^x_{kl} s^y_{kl}}
+                      {\sqrt{\sum_{k<l} (s^x_{kl})^2 \sum_{k<l} (s^y_{kl})^2}},
+        \qquad s^x_{kl} = \operatorname{sign}(x_l - x_k),
+
+    as :func:`scipy.stats.kendalltau` (``variant="b"``) and
+    ``pandas.DataFrame.corr(method="kendall")``. Without ties it is the sample
+    version of Kendall's tau (Nelsen 2006, Sec. 5.1.1). The sums of sign
+    products form a Gram matrix, computed for all channel pairs at once with
+    one matrix product per lag ``l - k``: O(T^2 m^2) per motion, vectorised
+    over the motions of a batch.
+
+    Parameters
+    ----------
+    X : array-like of shape (n_frames, n_channels), or a collection of motions
+        One motion, or a 3-D array / list of motions.
+
+    Returns
+    -------
+    tau : ndarray of shape (n_channels, n_channels) or (n_motions, n_channels, n_channels)
+        Symmetric, unit diagonal, in [-1, 1]. A constant channel has zero tau
+        with every other channel.
+
+    See Also
+    --------
+    dependence_matrix : Dispatch on the name of a measure.
+
+    References
+    ----------
+    R. B. Nelsen, *An Introduction to Copulas*, 2nd ed., Springer, 2006,
+    Sec. 5.1.1.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.dependence import kendall_matrix
+    >>> motion = np.array([[1.0, 2.0, 5.0], [2.0, 4.0, 5.0], [3.0, 1.0, 5.0]])
+    >>> kendall_matrix(motion)
+    array([[ 1.        , -0.33333333,  0.        ],
+           [-0.33333333,  1.        ,  0.        ],
+           [ 0.        ,  0.        ,  1.        ]])
+    """
+    return _apply(X, _kendall_batch)
+
+
+def _gini_batch(batch):
+    n, n_frames, m = batch.shape
+    first, second = np.triu_indices(m, 1)
+    norm = float((n_frames * n_frames) // 2)
+    out = np.zeros((n, m, m))
+    for part in _chunks(n, 8 * 3 * n_frames * max(1, first.size)):
+        ranks = _centred_midranks(batch[part])
+        a, b = ranks[:, first], ranks[:, second]
+        # With centred ranks, |R + S - T - 1| = |a + b| and |R - S| = |a - b|.
+        total = (np.abs(a + b) - np.abs(a - b)).sum(axis=-1)
+        sub = out[part]
+        sub[:, first, second] = total / norm
+        sub[:, second, first] = sub[:, first, second]
+        out[part] = sub
+    np.clip(out, -1.0, 1.0, out=out)
+    diag = np.arange(m)
+    out[:, diag, diag] = 1.0
+    return out
+
+
+def gini_matrix(X):
+    r"""Gini's gamma (rank association) between every pair of channels.
+
+    The rank-based sample version (Nelsen 2006, pp. 180-182): with the ranks
+    :math:`R_k, S_k` of the frames of two channels,
+
+    .. math::
+
+        \gamma_n = \frac{1}{\lfloor T^2 / 2 \rfloor}
+                   \sum_{k=1}^{T} \left( |R_k + S_k - T - 1| - |R_k - S_k| \right).
+
+    Ties get mid-ranks. Without ties :math:`\gamma_n` reaches 1 and -1 exactly
+    for comonotone and countermonotone channels; with ties mid-ranks shrink
+    it towards 0 (it stays in [-1, 1], since :math:`|a + b| - |a - b| =
+    2 \operatorname{sign}(ab) \min(|a|, |b|)` for the centred ranks), so two
+    identical channels with ties have a gamma below 1. The diagonal is 1 by
+    convention (a channel is comonotone with itself) and a constant channel,
+    whose centred mid-ranks are all 0, has zero gamma with every other channel.
+
+    Parameters
+    ----------
+    X : array-like of shape (n_frames, n_channels), or a collection of motions
+        One motion, or a 3-D array / list of motions.
+
+    Returns
+    -------
+    gamma : ndarray of shape (n_channels, n_channels) or (n_motions, n_channels, n_channels)
+        Symmetric, unit diagonal, in [-1, 1].
+
+    See Also
+    --------
+    dependence_matrix : Dispatch on the name of a measure.
+
+    References
+    ----------
+    R. B. Nelsen, *An Introduction to Copulas*, 2nd ed., Springer, 2006,
+    pp. 180-182.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.dependence import gini_matrix
+    >>> motion = np.array([[1.0, 2.0, 5.0], [2.0, 4.0, 5.0], [3.0, 1.0, 5.0]])
+    >>> gini_matrix(motion)
+    array([[ 1. , -0.5,  0. ],
+           [-0.5,  1. ,  0. ],
+           [ 0. ,  0. ,  1. ]])
+    """
+    return _apply(X, _gini_batch)
+
+
+def _blomqvist_batch(batch):
+    median = np.median(batch, axis=1, keepdims=True)
+    side = np.sign(batch - median).transpose(0, 2, 1)
+    gram = np.matmul(side, side.transpose(0, 2, 1))
+    off = np.abs(side)
+    counted = np.matmul(off, off.transpose(0, 2, 1))
+    empty = counted == 0
+    out = gram / np.where(empty, 1.0, counted)
+    out[empty] = 0.0
+    np.clip(out, -1.0, 1.0, out=out)
+    diag = np.arange(out.shape[1])
+    out[:, diag, diag] = 1.0
+    return out
+
+
+def blomqvist_matrix(X):
+    r"""Blomqvist's beta (medial correlation) between every pair of channels.
+
+    The population version is :math:`\beta = 4 C(1/2, 1/2) - 1` (Nelsen 2006,
+    p. 182). Its sample version is Blomqvist's medial
+    correlation: with :math:`\tilde x, \tilde y` the medians of the two
+    channels, :math:`n_1` the number of frames in the first or third quadrant
+    around :math:`(\tilde x, \tilde y)` and :math:`n_2` the number in the
+    second or fourth,
+
+    .. math::
+
+        \beta_n = \frac{n_1 - n_2}{n_1 + n_2}
+                = \frac{\sum_k \operatorname{sign}(x_k - \tilde x)
+                        \operatorname{sign}(y_k - \tilde y)}
+                       {\sum_k |\operatorname{sign}(x_k - \tilde x)
+                        \operatorname{sign}(y_k - \tilde y)|}.
+
+    Frames on either median line are left out (Blomqvist's rule for ties
+    with the median). Without ties and with an even number of frames it
+    equals :math:`4 C_n(1/2, 1/2) - 1` of the empirical copula. A constant
+    channel lies on its median everywhere and has zero beta with every other
+    channel; so does a pair with no frame off both medians. The diagonal is 1.
+
+    Parameters
+    ----------
+    X : array-like of shape (n_frames, n_channels), or a collection of motions
+        One motion, or a 3-D array / list of motions.
+
+    Returns
+    -------
+    beta : ndarray of shape (n_channels, n_channels) or (n_motions, n_channels, n_channels)
+        Symmetric, unit diagonal, in [-1, 1].
+
+    See Also
+    --------
+    dependence_matrix : Dispatch on the name of a measure.
+
+    References
+    ----------
+    R. B. Nelsen, *An Introduction to Copulas*, 2nd ed., Springer, 2006, p. 182.
+    N. Blomqvist, "On a measure of dependence between two random variables",
+    *Ann. Math. Statist.* 21(4), 593-600, 1950.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.dependence import blomqvist_matrix
+    >>> motion = np.array([[1.0, 2.0], [2.0, 4.0], [3.0, 1.0], [4.0, 3.0]])
+    >>> blomqvist_matrix(motion)
+    array([[1., 0.],
+           [0., 1.]])
+    """
+    return _apply(X, _blomqvist_batch)
+
+
+MEASURES = {
+    "spearman": spearman_matrix,
+    "kendall": kendall_matrix,
+    "gini": gini_matrix,
+    "blomqvist": blomqvist_matrix,
+}
 """Registry of dependence measures by name."""
 
 
@@ -128,7 +437,8 @@ def dependence_matrix(X, measure="spearman"):
     X : array-like of shape (n_frames, n_channels), or a collection of motions
         One motion, or a 3-D array / list of motions.
     measure : str, default="spearman"
-        Name of a measure in :data:`MEASURES`.
+        Name of a measure in :data:`MEASURES`: ``"spearman"``, ``"kendall"``,
+        ``"gini"`` or ``"blomqvist"``.
 
     Returns
     -------
@@ -138,7 +448,7 @@ def dependence_matrix(X, measure="spearman"):
     --------
     >>> import numpy as np
     >>> from skcopula.dependence import dependence_matrix
-    >>> dependence_matrix(np.arange(8.0).reshape(4, 2), measure="spearman")
+    >>> dependence_matrix(np.arange(8.0).reshape(4, 2), measure="kendall")
     array([[1., 1.],
            [1., 1.]])
     """
@@ -149,3 +459,146 @@ def dependence_matrix(X, measure="spearman"):
             f"measure must be one of {sorted(MEASURES)}; got {measure!r}."
         ) from None
     return func(X)
+
+
+# The literal construction of the paper (Section II.B), for reference.
+
+
+def _check_pair(x, y):
+    """Validate two channels of one motion for the literal construction."""
+    pair = []
+    for name, v in (("x", x), ("y", y)):
+        try:
+            arr = np.asarray(v, dtype=np.float64)
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"{name} must be a 1-D numeric array: {exc}") from exc
+        if arr.ndim != 1:
+            raise ValueError(f"{name} must be 1-D; got shape {arr.shape}.")
+        if arr.shape[0] < 2:
+            raise ValueError(
+                f"{name} has {arr.shape[0]} value(s); at least 2 are needed."
+            )
+        if not np.isfinite(arr).all():
+            raise ValueError(f"{name} contains NaN or infinity.")
+        pair.append(arr)
+    if pair[0].shape != pair[1].shape:
+        raise ValueError(
+            f"x and y must have the same length; got {pair[0].shape[0]} and "
+            f"{pair[1].shape[0]}."
+        )
+    return pair
+
+
+def empirical_copula(x, y):
+    r"""The bivariate empirical copula on its grid, literally (eq. 5).
+
+    .. math::
+
+        C_n\left(\frac{i}{n}, \frac{j}{n}\right) =
+        \frac{\#\{k : x_k \le x_{(i)},\ y_k \le y_{(j)}\}}{n},
+        \qquad 1 \le i, j \le n,
+
+    with :math:`x_{(i)}` the order statistics (Deheuvels 1979; Nelsen 2006,
+    Def. 5.6.1). Every entry is a count over the sample: O(n^3) time and
+    O(n^2) memory, on purpose, as the reference the fast engine is tested
+    against.
+
+    Parameters
+    ----------
+    x, y : array-like of shape (n,)
+        Two channels of one motion.
+
+    Returns
+    -------
+    grid : ndarray of shape (n, n)
+        ``grid[i - 1, j - 1]`` is :math:`C_n(i/n, j/n)`.
+
+    See Also
+    --------
+    copula_frequency : Eq. 6.
+    spearman_from_copula : Eq. 8.
+
+    Examples
+    --------
+    >>> from skcopula.dependence import empirical_copula
+    >>> empirical_copula([1.0, 2.0, 3.0], [3.0, 1.0, 2.0]) * 3
+    array([[0., 0., 1.],
+           [1., 1., 2.],
+           [1., 2., 3.]])
+    """
+    x, y = _check_pair(x, y)
+    below_x = (x[np.newaxis, :] <= np.sort(x)[:, np.newaxis]).astype(np.float64)
+    below_y = (y[np.newaxis, :] <= np.sort(y)[:, np.newaxis]).astype(np.float64)
+    return below_x @ below_y.T / x.shape[0]
+
+
+def copula_frequency(x, y):
+    r"""The empirical copula frequency on its grid, literally (eq. 6).
+
+    .. math::
+
+        c_n\left(\frac{i}{n}, \frac{j}{n}\right) =
+        \begin{cases} 1/n & \text{if } (x_{(i)}, y_{(j)})
+        \text{ is an element of the sample,} \\ 0 & \text{otherwise.}
+        \end{cases}
+
+    Without ties its double cumulative sum is the empirical copula (eq. 7).
+    O(n^3) time, O(n^2) memory.
+
+    Parameters
+    ----------
+    x, y : array-like of shape (n,)
+        Two channels of one motion.
+
+    Returns
+    -------
+    frequency : ndarray of shape (n, n)
+        ``frequency[i - 1, j - 1]`` is :math:`c_n(i/n, j/n)`.
+
+    Examples
+    --------
+    >>> from skcopula.dependence import copula_frequency
+    >>> copula_frequency([1.0, 2.0, 3.0], [3.0, 1.0, 2.0]) * 3
+    array([[0., 0., 1.],
+           [1., 0., 0.],
+           [0., 1., 0.]])
+    """
+    x, y = _check_pair(x, y)
+    at_x = (x[np.newaxis, :] == np.sort(x)[:, np.newaxis]).astype(np.float64)
+    at_y = (y[np.newaxis, :] == np.sort(y)[:, np.newaxis]).astype(np.float64)
+    return ((at_x @ at_y.T) > 0) / x.shape[0]
+
+
+def spearman_from_copula(x, y):
+    r"""Spearman's rho from the empirical copula grid, literally (eq. 8).
+
+    .. math::
+
+        \rho = \frac{12}{n^2 - 1} \sum_{i=1}^{n} \sum_{j=1}^{n}
+        \left[ C_n\left(\frac{i}{n}, \frac{j}{n}\right)
+               - \frac{i}{n} \cdot \frac{j}{n} \right]
+
+    (Nelsen 2006, Sec. 5.6). Without ties this equals :func:`spearman_matrix`
+    exactly. With ties it is not a correlation any more and can leave
+    [-1, 1]; the engine uses mid-ranks instead. O(n^3) time through
+    :func:`empirical_copula`.
+
+    Parameters
+    ----------
+    x, y : array-like of shape (n,)
+        Two channels of one motion.
+
+    Returns
+    -------
+    rho : float
+
+    Examples
+    --------
+    >>> from skcopula.dependence import spearman_from_copula
+    >>> spearman_from_copula([1.0, 2.0, 3.0], [3.0, 1.0, 2.0])
+    -0.5
+    """
+    grid = empirical_copula(x, y)
+    n = grid.shape[0]
+    u = np.arange(1, n + 1) / n
+    return float(12.0 / (n * n - 1) * (grid - np.outer(u, u)).sum())
