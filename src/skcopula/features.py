@@ -1,0 +1,374 @@
+"""Tabular features from copula dependence: pyramid levels and marginals.
+
+A temporal pyramid cuts every motion into ``L`` equal segments for each level
+``L`` of ``pyramid`` (level 1 is the whole motion, level 2 its halves, level 4
+its quarters) and computes one dependence matrix per segment, so that the
+order of the phases of a motion (reach, close, hold) is kept, which one
+global matrix discards. Marginal quantiles per segment keep what the copula
+leaves out (Sklar's theorem). :class:`DependenceFeatures` lays all of it out
+as a 2-D feature table for any scikit-learn estimator.
+"""
+
+from numbers import Integral
+
+import numpy as np
+from sklearn.base import BaseEstimator, TransformerMixin, _fit_context
+from sklearn.utils._param_validation import Interval, StrOptions
+from sklearn.utils.validation import check_is_fitted
+
+from . import dependence
+from ._sequences import motion_lengths, validate_motions
+from .marginals import marginal_quantiles, quantile_levels
+
+__all__ = [
+    "DependenceFeatures",
+    "check_measures",
+    "check_pyramid",
+    "pyramid_blocks",
+    "split_segments",
+]
+
+_SYMBOLS = {"spearman": "rho", "kendall": "tau", "gini": "gamma", "blomqvist": "beta"}
+
+
+def check_measures(measure):
+    """Return ``measure`` as a tuple of registered measure names.
+
+    Parameters
+    ----------
+    measure : str or sequence of str
+        Names in :data:`skcopula.dependence.MEASURES`.
+
+    Returns
+    -------
+    measures : tuple of str
+
+    Examples
+    --------
+    >>> from skcopula.features import check_measures
+    >>> check_measures("spearman")
+    ('spearman',)
+    """
+    names = (measure,) if isinstance(measure, str) else tuple(measure)
+    known = sorted(dependence.MEASURES)
+    if len(names) == 0 or len(set(names)) != len(names):
+        raise ValueError(
+            f"measure must be a name or a non-empty sequence of distinct names "
+            f"from {known}; got {measure!r}."
+        )
+    for name in names:
+        if name not in dependence.MEASURES:
+            raise ValueError(f"measure must be one of {known}; got {name!r}.")
+    return names
+
+
+def check_pyramid(pyramid):
+    """Return the pyramid levels as a tuple of distinct positive integers.
+
+    Parameters
+    ----------
+    pyramid : sequence of int
+        Number of equal segments of every level, e.g. ``(1, 2, 4)``.
+
+    Returns
+    -------
+    levels : tuple of int
+
+    Examples
+    --------
+    >>> from skcopula.features import check_pyramid
+    >>> check_pyramid([1, 2, 4])
+    (1, 2, 4)
+    """
+    try:
+        levels = tuple(pyramid)
+    except TypeError:
+        levels = None
+    if (
+        not levels
+        or any(
+            not isinstance(v, Integral) or isinstance(v, bool) or v < 1 for v in levels
+        )
+        or len(set(levels)) != len(levels)
+    ):
+        raise ValueError(
+            "pyramid must be a non-empty sequence of distinct integers >= 1 (the "
+            f"number of equal segments of each level), e.g. (1, 2, 4); got {pyramid!r}."
+        )
+    return tuple(int(v) for v in levels)
+
+
+def _bounds(n_frames, n_segments):
+    return np.rint(np.linspace(0.0, n_frames, n_segments + 1)).astype(np.intp)
+
+
+def split_segments(motions, n_segments):
+    """Cut every motion into ``n_segments`` consecutive segments of equal length.
+
+    Segment ``s`` of a motion of ``T`` frames runs from frame
+    ``round(s T / L)`` to ``round((s + 1) T / L)`` (exclusive).
+
+    Parameters
+    ----------
+    motions : ndarray of shape (n_motions, n_frames, n_channels) or list
+        Validated motions (see :func:`skcopula._sequences.check_motions`).
+    n_segments : int
+        Number of segments ``L``.
+
+    Returns
+    -------
+    segments : list of length n_segments
+        Segment ``s`` of every motion, as a 3-D array or a list of 2-D arrays.
+
+    Raises
+    ------
+    ValueError
+        If a motion has fewer than ``2 * n_segments`` frames (a segment needs
+        two frames to have a dependence).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.features import split_segments
+    >>> [s.shape for s in split_segments(np.zeros((3, 10, 2)), 2)]
+    [(3, 5, 2), (3, 5, 2)]
+    """
+    shortest = int(motion_lengths(motions).min())
+    if shortest < 2 * n_segments:
+        raise ValueError(
+            f"pyramid level {n_segments} needs motions of at least "
+            f"{2 * n_segments} frames (two per segment); the shortest motion has "
+            f"{shortest}. Use fewer levels or more re-sampled points."
+        )
+    if isinstance(motions, np.ndarray):
+        b = _bounds(motions.shape[1], n_segments)
+        return [motions[:, b[s] : b[s + 1]] for s in range(n_segments)]
+    bounds = [_bounds(m.shape[0], n_segments) for m in motions]
+    return [
+        [m[b[s] : b[s + 1]] for m, b in zip(motions, bounds, strict=True)]
+        for s in range(n_segments)
+    ]
+
+
+def pyramid_blocks(motions, *, measures=("spearman",), pyramid=(1,), n_quantiles=None):
+    """Dependence matrices and marginal quantiles of every pyramid segment.
+
+    Parameters
+    ----------
+    motions : ndarray or list
+        Validated motions.
+    measures : tuple of str, default=("spearman",)
+        Dependence measures.
+    pyramid : tuple of int, default=(1,)
+        Levels (number of equal segments).
+    n_quantiles : int or None, default=None
+        Number of marginal quantiles per channel and segment; None computes
+        no marginals.
+
+    Returns
+    -------
+    blocks : list of tuple
+        ``(kind, measure, level, segment, values)`` with ``kind`` either
+        ``"dependence"`` (values of shape ``(n_motions, m, m)``) or
+        ``"marginal"`` (``measure`` None, values ``(n_motions, m,
+        n_quantiles)``); ``segment`` counts from 1.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.features import pyramid_blocks
+    >>> X = np.random.default_rng(0).normal(size=(2, 8, 3))
+    >>> [(b[0], b[2], b[3], b[4].shape) for b in pyramid_blocks(X, pyramid=(1, 2))]
+    [('dependence', 1, 1, (2, 3, 3)), ('dependence', 2, 1, (2, 3, 3)), ('dependence', 2, 2, (2, 3, 3))]
+    """
+    blocks = []
+    marginal = []
+    for level in pyramid:
+        segments = [motions] if level == 1 else split_segments(motions, level)
+        for s, segment in enumerate(segments, start=1):
+            for measure in measures:
+                values = dependence.dependence_matrix(segment, measure=measure)
+                blocks.append(("dependence", measure, level, s, values))
+            if n_quantiles is not None:
+                values = marginal_quantiles(segment, n_quantiles)
+                marginal.append(("marginal", None, level, s, values))
+    return blocks + marginal
+
+
+class DependenceFeatures(TransformerMixin, BaseEstimator):
+    """Copula dependence of motions (and their marginals) as tabular features.
+
+    Every motion becomes one row: the upper triangle (without the unit
+    diagonal) of its dependence matrix for every measure and every pyramid
+    segment, followed, with ``marginals="quantiles"``, by the quantiles of
+    every channel in every segment. Any scikit-learn classifier can learn on
+    the result (``make_pipeline(DependenceFeatures(), RidgeClassifierCV())``).
+
+    Parameters
+    ----------
+    measure : str or tuple of str, default="spearman"
+        Dependence measure(s), names of :data:`skcopula.dependence.MEASURES`.
+    pyramid : tuple of int, default=(1,)
+        Temporal pyramid: each entry is a level, the number of equal segments
+        the motion is cut into. ``(1,)`` is one matrix per motion (the paper).
+    marginals : {None, "quantiles"}, default=None
+        Whether to append per-channel marginal quantiles of every segment.
+    n_quantiles : int, default=5
+        Number of quantiles per channel, at probabilities ``(k + 1/2) / q``.
+
+    Attributes
+    ----------
+    n_features_in_ : int
+        Number of channels.
+    feature_names_in_ : ndarray of shape (n_features_in_,)
+        Channel names, when ``fit`` was given DataFrames with string columns.
+    n_features_out_ : int
+        Number of output columns.
+
+    See Also
+    --------
+    skcopula.CopulaTemplateClassifier : Nearest template on the same blocks.
+
+    Notes
+    -----
+    Output column names (``get_feature_names_out``): ``rho[a,b]@L.s`` is
+    Spearman's rho between channels ``a`` and ``b`` in segment ``s`` (from 1)
+    of level ``L``; Kendall, Gini and Blomqvist use ``tau``, ``gamma``,
+    ``beta``. ``q50[a]@L.s`` is the 50 % quantile of channel ``a``. Channel
+    names are ``feature_names_in_`` or ``ch0, ch1, ...``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.features import DependenceFeatures
+    >>> X = np.random.default_rng(0).normal(size=(4, 20, 3))
+    >>> features = DependenceFeatures(pyramid=(1, 2)).fit(X)
+    >>> features.transform(X).shape
+    (4, 9)
+    >>> list(features.get_feature_names_out()[:3])
+    ['rho[ch0,ch1]@1.1', 'rho[ch0,ch2]@1.1', 'rho[ch1,ch2]@1.1']
+    """
+
+    _parameter_constraints: dict = {
+        "measure": [str, tuple, list],
+        "pyramid": [tuple, list],
+        "marginals": [StrOptions({"quantiles"}), None],
+        "n_quantiles": [Interval(Integral, 1, None, closed="left")],
+    }
+
+    def __init__(
+        self, measure="spearman", *, pyramid=(1,), marginals=None, n_quantiles=5
+    ):
+        self.measure = measure
+        self.pyramid = pyramid
+        self.marginals = marginals
+        self.n_quantiles = n_quantiles
+
+    def _settings(self):
+        return (
+            check_measures(self.measure),
+            check_pyramid(self.pyramid),
+            self.n_quantiles if self.marginals == "quantiles" else None,
+        )
+
+    @_fit_context(prefer_skip_nested_validation=True)
+    def fit(self, X, y=None):
+        """Validate the parameters and record the channels of ``X``.
+
+        Parameters
+        ----------
+        X : collection of motions
+            A 3-D array or a list of 2-D motions (arrays or DataFrames).
+        y : None
+            Ignored.
+
+        Returns
+        -------
+        self : DependenceFeatures
+        """
+        measures, pyramid, n_quantiles = self._settings()
+        motions = validate_motions(self, X, reset=True)
+        split_segments(motions, max(pyramid))  # fail early on short motions
+        m = self.n_features_in_
+        per_segment = len(measures) * m * (m - 1) // 2
+        if n_quantiles is not None:
+            per_segment += m * n_quantiles
+        self.n_features_out_ = per_segment * sum(pyramid)
+        return self
+
+    def transform(self, X):
+        """Dependence (and marginal) features of every motion.
+
+        Parameters
+        ----------
+        X : collection of motions
+            A 3-D array or a list of 2-D motions.
+
+        Returns
+        -------
+        features : ndarray of shape (n_motions, n_features_out_)
+        """
+        check_is_fitted(self)
+        measures, pyramid, n_quantiles = self._settings()
+        motions = validate_motions(self, X, reset=False)
+        iu = np.triu_indices(self.n_features_in_, k=1)
+        columns = []
+        for kind, _, _, _, values in pyramid_blocks(
+            motions, measures=measures, pyramid=pyramid, n_quantiles=n_quantiles
+        ):
+            if kind == "dependence":
+                columns.append(values[:, iu[0], iu[1]])
+            else:
+                columns.append(values.reshape(values.shape[0], -1))
+        return np.concatenate(columns, axis=1)
+
+    def get_feature_names_out(self, input_features=None):
+        """Names of the output columns (see the class Notes).
+
+        Parameters
+        ----------
+        input_features : array-like of str, default=None
+            Channel names; default ``feature_names_in_`` or ``ch0, ch1, ...``.
+
+        Returns
+        -------
+        names : ndarray of str of shape (n_features_out_,)
+        """
+        check_is_fitted(self)
+        measures, pyramid, n_quantiles = self._settings()
+        if input_features is None:
+            input_features = getattr(self, "feature_names_in_", None)
+        if input_features is None:
+            channels = [f"ch{i}" for i in range(self.n_features_in_)]
+        else:
+            channels = [str(c) for c in input_features]
+            if len(channels) != self.n_features_in_:
+                raise ValueError(
+                    f"input_features has {len(channels)} names, but the transformer "
+                    f"was fitted with {self.n_features_in_} channels."
+                )
+        iu = np.triu_indices(self.n_features_in_, k=1)
+        names = []
+        marginal = []
+        if n_quantiles is not None:
+            percents = [f"q{100 * p:g}" for p in quantile_levels(n_quantiles)]
+        for level in pyramid:
+            for s in range(1, level + 1):
+                tag = f"@{level}.{s}"
+                for measure in measures:
+                    symbol = _SYMBOLS.get(measure, measure)
+                    names.extend(
+                        f"{symbol}[{channels[a]},{channels[b]}]{tag}"
+                        for a, b in zip(*iu, strict=True)
+                    )
+                if n_quantiles is not None:
+                    marginal.extend(
+                        f"{p}[{c}]{tag}" for c in channels for p in percents
+                    )
+        return np.asarray(names + marginal, dtype=object)
+
+    def __sklearn_tags__(self):
+        tags = super().__sklearn_tags__()
+        tags.input_tags.two_d_array = False
+        tags.input_tags.three_d_array = True
+        return tags

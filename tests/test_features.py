@@ -1,0 +1,152 @@
+"""Tests of skcopula.features and skcopula.marginals."""
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy.stats import spearmanr
+from sklearn.base import clone
+from sklearn.linear_model import RidgeClassifierCV
+from sklearn.model_selection import cross_val_score
+from sklearn.pipeline import make_pipeline
+
+from skcopula.features import (
+    DependenceFeatures,
+    check_pyramid,
+    pyramid_blocks,
+    split_segments,
+)
+from skcopula.marginals import marginal_quantiles
+
+
+def _motions(rng, n=6, T=40, m=3):
+    return rng.normal(size=(n, T, m)).cumsum(axis=1)
+
+
+def test_marginal_quantiles_match_numpy():
+    """Quantiles equal numpy.quantile of each channel at (k + 1/2) / q."""
+    rng = np.random.default_rng(0)
+    X = [rng.normal(size=(17, 2)), rng.normal(size=(23, 2))]
+    q = marginal_quantiles(X, n_quantiles=4)
+    ref = np.quantile(X[1][:, 1], [0.125, 0.375, 0.625, 0.875])
+    np.testing.assert_allclose(q[1, 1], ref)
+    assert q.shape == (2, 2, 4)
+
+
+def test_marginal_quantiles_reject_bad_count():
+    """n_quantiles must be a positive integer."""
+    with pytest.raises(ValueError, match="n_quantiles must be an integer >= 1"):
+        marginal_quantiles(np.zeros((1, 5, 2)), n_quantiles=0)
+
+
+def test_split_segments_covers_motion():
+    """Segments of a level are consecutive and together are the whole motion."""
+    motion = np.arange(22.0).reshape(11, 2)
+    segments = split_segments([motion, motion[:9]], 3)
+    np.testing.assert_array_equal(np.concatenate([s[0] for s in segments]), motion)
+    assert [len(s[1]) for s in segments] == [3, 3, 3]
+
+
+def test_split_segments_rejects_short_motions():
+    """A level needs two frames per segment."""
+    with pytest.raises(ValueError, match="pyramid level 4 needs motions of at least 8"):
+        split_segments(np.zeros((2, 7, 3)), 4)
+
+
+def test_check_pyramid_rejects_bad_levels():
+    """Levels must be distinct positive integers."""
+    for bad in [(), (0,), (1, 1), (1.5,), 3]:
+        with pytest.raises(ValueError, match="pyramid must be a non-empty"):
+            check_pyramid(bad)
+
+
+def test_pyramid_blocks_match_scipy_spearman():
+    """Each block is scipy's Spearman matrix of that segment."""
+    X = _motions(np.random.default_rng(1), n=2, T=20)
+    blocks = pyramid_blocks(X, pyramid=(1, 2))
+    kind, measure, level, seg, values = blocks[2]
+    assert (kind, measure, level, seg) == ("dependence", "spearman", 2, 2)
+    np.testing.assert_allclose(values[1], spearmanr(X[1, 10:]).statistic, atol=1e-12)
+
+
+def test_features_default_is_upper_triangle():
+    """The default features are the upper triangle of the Spearman matrix."""
+    X = _motions(np.random.default_rng(2))
+    F = DependenceFeatures().fit_transform(X)
+    rho = spearmanr(X[3]).statistic
+    np.testing.assert_allclose(F[3], rho[np.triu_indices(3, 1)], atol=1e-12)
+
+
+def test_features_names_from_dataframes():
+    """Names use the DataFrame channel names, the level and the segment."""
+    rng = np.random.default_rng(3)
+    X = [
+        pd.DataFrame(rng.normal(size=(12, 2)), columns=["thumb_mcp", "index_pip"])
+        for _ in range(3)
+    ]
+    t = DependenceFeatures(pyramid=(1, 2), marginals="quantiles", n_quantiles=2)
+    F = t.fit_transform(X)
+    names = list(t.get_feature_names_out())
+    assert names[:3] == [
+        "rho[thumb_mcp,index_pip]@1.1",
+        "rho[thumb_mcp,index_pip]@2.1",
+        "rho[thumb_mcp,index_pip]@2.2",
+    ]
+    assert "q25[index_pip]@2.2" in names
+    assert F.shape == (3, len(names)) == (3, t.n_features_out_)
+    col = names.index("q75[thumb_mcp]@2.1")
+    assert F[1, col] == pytest.approx(np.quantile(X[1].iloc[:6, 0], 0.75))
+
+
+def test_features_set_output_pandas():
+    """set_output(transform='pandas') gives a DataFrame with the feature names."""
+    X = _motions(np.random.default_rng(4))
+    t = DependenceFeatures(pyramid=(1, 2)).set_output(transform="pandas")
+    out = t.fit_transform(X)
+    assert isinstance(out, pd.DataFrame)
+    assert list(out.columns) == list(t.get_feature_names_out())
+
+
+def test_features_in_sklearn_pipeline_learn():
+    """A ridge classifier on the features separates two dependence patterns."""
+    rng = np.random.default_rng(5)
+    base = rng.normal(size=(20, 30, 2))
+    X = np.concatenate(
+        [
+            np.dstack(
+                [base[:10, :, 0], base[:10, :, 0] + base[:10, :, 1], base[:10, :, 1]]
+            ),
+            np.dstack(
+                [base[10:, :, 0], -base[10:, :, 0] + base[10:, :, 1], base[10:, :, 1]]
+            ),
+        ]
+    )
+    y = np.repeat([0, 1], 10)
+    pipe = make_pipeline(DependenceFeatures(), RidgeClassifierCV())
+    assert cross_val_score(pipe, X, y, cv=2).mean() == 1.0
+
+
+def test_features_clone_and_params():
+    """clone keeps the parameters and __init__ validates nothing."""
+    t = DependenceFeatures(pyramid="bad")
+    assert clone(t).get_params()["pyramid"] == "bad"
+    with pytest.raises(ValueError, match="pyramid"):
+        t.fit(np.zeros((2, 10, 2)))
+
+
+def test_features_channel_mismatch():
+    """transform refuses motions with other channels than fit saw."""
+    t = DependenceFeatures().fit(np.zeros((2, 10, 3)))
+    with pytest.raises(ValueError, match="X has 2 channels"):
+        t.transform(np.zeros((2, 10, 2)))
+
+
+def test_features_unknown_measure():
+    """An unregistered measure name is refused by name."""
+    with pytest.raises(ValueError, match="measure must be one of"):
+        DependenceFeatures(measure=("spearman", "pearsonish")).fit(np.zeros((2, 9, 2)))
+
+
+def test_features_tags():
+    """The transformer takes 3-D input, not 2-D."""
+    tags = DependenceFeatures().__sklearn_tags__()
+    assert tags.input_tags.three_d_array and not tags.input_tags.two_d_array
