@@ -103,8 +103,9 @@ def _check_class_sizes(classes, counts, n_splits, n_train):
     small = np.flatnonzero(counts < needed)
     if small.size:
         k = small[0]
+        label = classes[k].item() if hasattr(classes[k], "item") else classes[k]
         raise ValueError(
-            f"Class {classes[k]!r} has {counts[k]} motion(s), but {needed} are "
+            f"Class {label!r} has {counts[k]} motion(s), but {needed} are "
             f"needed for {reason}; {small.size} class(es) are too small."
         )
 
@@ -411,13 +412,14 @@ def _check_targets(y_true, y_pred, sample_weight):
     for name, arr in (("y_true", y_true), ("y_pred", y_pred)):
         if arr.ndim != 1:
             raise ValueError(f"{name} must be 1-D; got shape {arr.shape}.")
+    if sample_weight is not None:
+        sample_weight = np.asarray(sample_weight, dtype=np.float64)
+        if sample_weight.ndim != 1:
+            raise ValueError(f"sample_weight must be 1-D; got {sample_weight.shape}.")
     check_consistent_length(y_true, y_pred, sample_weight)
     if y_true.shape[0] == 0:
         raise ValueError("y_true and y_pred are empty; at least one motion is needed.")
     if sample_weight is not None:
-        sample_weight = np.asarray(sample_weight, dtype=np.float64)
-        if sample_weight.ndim != 1:
-            raise ValueError("sample_weight must be 1-D.")
         if not np.isfinite(sample_weight).all() or (sample_weight < 0).any():
             raise ValueError("sample_weight must be finite and non-negative.")
         if sample_weight.sum() == 0:
