@@ -1,0 +1,365 @@
+"""The base class of the sequence-classifier baselines.
+
+:class:`BaseSequenceClassifier` owns everything that does not depend on the
+model: validation of motions and labels, label encoding, one seed per class,
+fitting one model per class (in parallel over classes with ``n_jobs``), and
+``predict`` / ``predict_proba`` / ``decision_function`` / ``score``. A
+subclass fills two hooks:
+
+- ``_fit_class(motions, random_state) -> model``: fit the model of one class
+  on that class's (pre-processed) motions;
+- ``_score_class(model, motions) -> scores``: one finite score per motion,
+  higher meaning "more like this class".
+
+An optional third hook ``_fit_shared(motions)`` runs once before the
+per-class fits on all training motions (the channel standardisation).
+"""
+
+import logging
+import warnings
+from abc import abstractmethod
+from contextlib import contextmanager
+from numbers import Integral
+
+import numpy as np
+from joblib import Parallel, delayed
+from scipy.special import softmax
+from sklearn.base import BaseEstimator, ClassifierMixin, _fit_context
+from sklearn.preprocessing import LabelEncoder
+from sklearn.utils import check_random_state
+from sklearn.utils.validation import check_is_fitted
+from threadpoolctl import threadpool_limits
+
+from .._sequences import check_sequence_labels, motion_lengths, validate_motions
+from ..exceptions import DegenerateModelWarning, SkcopulaWarning
+
+__all__ = ["BaseSequenceClassifier"]
+
+#: Score given to a motion whose class score could not be computed (NaN or
+#: -inf from a collapsed model): below every finite score.
+LOWEST_SCORE = -np.finfo(np.float64).max
+
+
+def _standardiser(motions):
+    """Return the per-channel mean and scale of all frames of ``motions``.
+
+    A channel whose standard deviation is zero (or numerically zero relative
+    to its magnitude) gets the scale 1, so it stays constant (zero) instead of
+    becoming NaN.
+    """
+    frames = _stack_frames(motions)
+    mean = frames.mean(axis=0)
+    scale = frames.std(axis=0)
+    tiny = 1e-12 * np.maximum(np.abs(mean), 1.0)
+    scale[scale <= tiny] = 1.0
+    return mean, scale
+
+
+def _stack_frames(motions):
+    """Return all frames of validated ``motions`` as one 2-D array."""
+    if isinstance(motions, np.ndarray):
+        return motions.reshape(-1, motions.shape[2])
+    return np.concatenate(list(motions), axis=0)
+
+
+def _normalised_times(lengths):
+    """Return the normalised time ``t`` in [0, 1] of every frame.
+
+    Frame ``j`` of a motion of ``T`` frames has ``t = j / (T - 1)``; the
+    motions' times are concatenated in order.
+    """
+    lengths = np.asarray(lengths, dtype=np.intp)
+    starts = np.repeat(np.cumsum(lengths) - lengths, lengths)
+    position = np.arange(lengths.sum()) - starts
+    return position / np.repeat(np.maximum(lengths - 1, 1), lengths)
+
+
+def _segment_means(values, lengths):
+    """Return the mean over each motion's frames of the 1-D ``values``."""
+    starts = np.concatenate([[0], np.cumsum(lengths)[:-1]])
+    return np.add.reduceat(values, starts) / lengths
+
+
+class _RecordingFilter(logging.Filter):
+    """A logging filter that keeps the records it blocks."""
+
+    def __init__(self):
+        super().__init__()
+        self.records = []
+
+    def filter(self, record):
+        self.records.append(record)
+        return False
+
+
+@contextmanager
+def _captured(logger_name):
+    """Capture the log records of ``logger_name`` (and its children) and warnings.
+
+    Inside the block, records logged to ``logger_name`` or any of its
+    children are kept in the returned list instead of reaching the handlers,
+    and warnings other than skcopula's own are recorded instead of shown.
+    Yields a dict with lists ``"records"`` and ``"warnings"``.
+    """
+    logger_filter = _RecordingFilter()
+    names = [logger_name] + [
+        name
+        for name in list(logging.Logger.manager.loggerDict)
+        if name.startswith(logger_name + ".")
+    ]
+    loggers = [logging.getLogger(name) for name in names]
+    for logger in loggers:
+        logger.addFilter(logger_filter)
+    out = {"records": logger_filter.records, "warnings": []}
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            yield out
+        for w in caught:
+            if issubclass(w.category, SkcopulaWarning):
+                warnings.warn_explicit(
+                    w.message, w.category, w.filename, w.lineno, source=w.source
+                )
+            else:
+                out["warnings"].append(w)
+    finally:
+        for logger in loggers:
+            logger.removeFilter(logger_filter)
+
+
+def _call_recording_warnings(func, *args):
+    """Call ``func(*args)``; return its result and the skcopula warnings raised.
+
+    Warnings raised in joblib worker processes do not reach the parent, so
+    the per-class fits return theirs, and the parent re-emits them.
+    """
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", SkcopulaWarning)
+        result = func(*args)
+    own = [w for w in caught if issubclass(w.category, SkcopulaWarning)]
+    for w in caught:
+        if not issubclass(w.category, SkcopulaWarning):
+            warnings.warn_explicit(
+                w.message, w.category, w.filename, w.lineno, source=w.source
+            )
+    return result, [(str(w.message), w.category) for w in own]
+
+
+class BaseSequenceClassifier(ClassifierMixin, BaseEstimator):
+    """Base class of the classifiers that fit one generative model per class.
+
+    Do not use it directly; use one of the baselines
+    (:class:`~skcopula.baselines.TimeClusteringClassifier`,
+    :class:`~skcopula.baselines.GMMSequenceClassifier`,
+    :class:`~skcopula.baselines.HMMSequenceClassifier`).
+
+    Parameters
+    ----------
+    standardize : bool, default=True
+        Whether to centre and scale every channel by its mean and standard
+        deviation over all training frames (of all classes, so that the
+        class models share one scale) before fitting and scoring. A channel
+        constant in the training data gets the scale 1.
+    random_state : int, RandomState instance or None, default=None
+        Seeds the per-class fits: it is resolved with
+        :func:`~sklearn.utils.check_random_state` in ``fit`` and one integer
+        seed is drawn from it for every class, in the order of ``classes_``.
+    n_jobs : int or None, default=None
+        Number of jobs that fit and score the classes in parallel (joblib).
+        ``None`` means 1 unless in a :func:`joblib.parallel_backend` context,
+        ``-1`` means all processors.
+
+    Notes
+    -----
+    The per-class problems are small (a few hundred frames, tens of
+    channels), where multi-threaded BLAS costs more than it gains (ten times
+    slower was measured on 2 shared cores), so fitting and scoring run with
+    BLAS limited to one thread (:func:`threadpoolctl.threadpool_limits`);
+    use ``n_jobs`` for parallelism.
+
+    ``decision_function`` returns the per-class scores (higher is better);
+    ``predict`` takes the class of the highest score and ``predict_proba``
+    the softmax of the scores over classes. A score that is NaN or -inf (a
+    collapsed class model) is replaced by the lowest finite float, with a
+    :class:`~skcopula.exceptions.DegenerateModelWarning`.
+
+    ``fit`` takes no ``sample_weight``: the models are fitted by their
+    libraries' unweighted EM or clustering.
+    """
+
+    _parameter_constraints: dict = {
+        "standardize": ["boolean"],
+        "random_state": ["random_state"],
+        "n_jobs": [None, Integral],
+    }
+
+    @abstractmethod
+    def __init__(self, *, standardize=True, random_state=None, n_jobs=None):
+        self.standardize = standardize
+        self.random_state = random_state
+        self.n_jobs = n_jobs
+
+    # hooks -----------------------------------------------------------------
+
+    @abstractmethod
+    def _fit_class(self, motions, random_state):
+        """Fit and return the model of one class from its motions."""
+
+    @abstractmethod
+    def _score_class(self, model, motions):
+        """Return one score per motion, shape (n_motions,), higher is better."""
+
+    # public API ------------------------------------------------------------
+
+    @_fit_context(prefer_skip_nested_validation=True)
+    def fit(self, X, y):
+        """Fit one model per class.
+
+        Parameters
+        ----------
+        X : collection of motions
+            A 3-D array ``(n_motions, n_frames, n_channels)`` or a list of
+            2-D arrays / DataFrames ``(n_frames_i, n_channels)``.
+        y : array-like of shape (n_motions,)
+            Class labels (ints or strings).
+
+        Returns
+        -------
+        self : object
+            The fitted classifier.
+        """
+        motions = validate_motions(self, X, reset=True)
+        y = check_sequence_labels(y, len(motions))
+        encoder = LabelEncoder().fit(y)
+        self.classes_ = encoder.classes_
+        if len(self.classes_) < 2:
+            raise ValueError(
+                f"{type(self).__name__} needs motions of at least 2 classes; "
+                f"got 1 class ({self.classes_[0]!r})."
+            )
+        y_encoded = encoder.transform(y)
+        if self.standardize:
+            self.channel_mean_, self.channel_scale_ = _standardiser(motions)
+        else:
+            m = self.n_features_in_
+            self.channel_mean_, self.channel_scale_ = np.zeros(m), np.ones(m)
+        motions = self._transform(motions)
+        rng = check_random_state(self.random_state)
+        seeds = rng.randint(np.iinfo(np.int32).max, size=len(self.classes_))
+        per_class = [
+            [motions[i] for i in np.flatnonzero(y_encoded == k)]
+            for k in range(len(self.classes_))
+        ]
+        with threadpool_limits(limits=1, user_api="blas"):
+            results = Parallel(n_jobs=self.n_jobs)(
+                delayed(_call_recording_warnings)(self._fit_class, motions_k, seed)
+                for motions_k, seed in zip(per_class, seeds, strict=True)
+            )
+        for k, (_, raised) in enumerate(results):
+            for message, category in raised:
+                warnings.warn(
+                    f"class {self.classes_[k]!r}: {message}", category, stacklevel=2
+                )
+        self.class_models_ = [model for model, _ in results]
+        return self
+
+    def decision_function(self, X):
+        """Return the score of every motion under every class model.
+
+        Parameters
+        ----------
+        X : collection of motions
+            Motions with the channels seen in ``fit``.
+
+        Returns
+        -------
+        scores : ndarray of shape (n_motions, n_classes)
+            Per-class scores, higher is better; column ``k`` belongs to
+            ``classes_[k]``. Always finite.
+        """
+        check_is_fitted(self, "class_models_")
+        motions = self._transform(validate_motions(self, X, reset=False))
+        with threadpool_limits(limits=1, user_api="blas"):
+            columns = Parallel(n_jobs=self.n_jobs)(
+                delayed(self._score_class)(model, motions)
+                for model in self.class_models_
+            )
+        scores = np.column_stack(columns).astype(np.float64, copy=False)
+        bad = ~np.isfinite(scores) & ~(scores == np.inf)
+        if bad.any():
+            warnings.warn(
+                f"{int(bad.sum())} of {bad.size} class scores were NaN or -inf "
+                "(a collapsed class model) and were replaced by the lowest "
+                "finite score.",
+                DegenerateModelWarning,
+                stacklevel=2,
+            )
+            scores[bad] = LOWEST_SCORE
+        scores[scores == np.inf] = np.finfo(np.float64).max
+        return scores
+
+    def predict(self, X):
+        """Return the class of the highest score for every motion.
+
+        Parameters
+        ----------
+        X : collection of motions
+            Motions with the channels seen in ``fit``.
+
+        Returns
+        -------
+        y_pred : ndarray of shape (n_motions,)
+            Predicted labels, from ``classes_``.
+        """
+        scores = self.decision_function(X)
+        return self.classes_[np.argmax(scores, axis=1)]
+
+    def predict_proba(self, X):
+        """Return the softmax over classes of the per-class scores.
+
+        For the likelihood-based baselines (per-frame mean log-likelihoods)
+        this is the class posterior under equal priors of a model whose
+        per-frame likelihoods are combined by their geometric mean; for Time
+        Clustering (minus a distance) it is a monotone, normalised version of
+        the scores. It is a ranking device, not a calibrated probability.
+
+        Parameters
+        ----------
+        X : collection of motions
+            Motions with the channels seen in ``fit``.
+
+        Returns
+        -------
+        proba : ndarray of shape (n_motions, n_classes)
+            Rows sum to 1; column ``k`` belongs to ``classes_[k]``.
+        """
+        return softmax(self.decision_function(X), axis=1)
+
+    def __sklearn_tags__(self):
+        tags = super().__sklearn_tags__()
+        tags.input_tags.two_d_array = False
+        tags.input_tags.three_d_array = True
+        return tags
+
+    # helpers ---------------------------------------------------------------
+
+    def _transform(self, motions):
+        """Standardise validated motions with the training mean and scale."""
+        if isinstance(motions, np.ndarray):
+            return (motions - self.channel_mean_) / self.channel_scale_
+        return [(m - self.channel_mean_) / self.channel_scale_ for m in motions]
+
+
+def _frames_and_times(motions):
+    """Return the stacked frames, their normalised times and the lengths."""
+    lengths = motion_lengths(motions)
+    return _stack_frames(motions), _normalised_times(lengths), lengths
+
+
+def _reduce_warning(what, requested, used, reason):
+    """Emit the DegenerateModelWarning for a reduced model size."""
+    warnings.warn(
+        f"{what}={requested} is more than the data supports ({reason}); using {used}.",
+        DegenerateModelWarning,
+        stacklevel=3,
+    )
