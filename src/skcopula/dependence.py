@@ -206,19 +206,30 @@ def spearman_matrix(X):
 
 def _kendall_batch(batch):
     n, n_frames, m = batch.shape
+    # The Gram matrix holds integer counts bounded by the number of pairs of
+    # frames; below 2**24 float32 represents every partial sum exactly, so
+    # the faster single-precision product loses nothing.
+    exact32 = n_frames * (n_frames - 1) // 2 < 2**24
+    dtype = np.float32 if exact32 else np.float64
     out = np.empty((n, m, m))
-    for part in _chunks(n, 8 * n_frames * m):
+    for part in _chunks(n, 2 * np.dtype(dtype).itemsize * n_frames * m):
         values = batch[part]
-        gram = np.zeros((values.shape[0], m, m))
-        signs = np.empty((values.shape[0], n_frames - 1, m))
-        # Every pair of frames (k, k + lag) once: one vectorised block per lag.
+        k = values.shape[0]
+        gram = np.zeros((k, m, m), dtype=dtype)
+        later = np.empty((k, n_frames - 1, m), dtype=dtype)
+        earlier = np.empty_like(later)
+        # Every pair of frames (f, f + lag) once: one vectorised block per lag,
+        # sign(x[f + lag] - x[f]) = [x[f + lag] > x[f]] - [x[f + lag] < x[f]].
         for lag in range(1, n_frames):
-            block = signs[:, : n_frames - lag]
-            np.subtract(values[:, lag:], values[:, :-lag], out=block)
-            np.sign(block, out=block)
-            gram += np.matmul(block.transpose(0, 2, 1), block)
-        # gram is exact (integer counts); its diagonal is the number of pairs
-        # not tied in each channel, zero only for a constant channel.
+            a, b = values[:, lag:], values[:, :-lag]
+            signs, other = later[:, : n_frames - lag], earlier[:, : n_frames - lag]
+            np.greater(a, b, out=signs)
+            np.less(a, b, out=other)
+            np.subtract(signs, other, out=signs)
+            gram += np.matmul(signs.transpose(0, 2, 1), signs)
+        gram = gram.astype(np.float64)
+        # The diagonal is the number of pairs not tied in each channel, zero
+        # only for a constant channel.
         out[part] = _normalised_gram(gram, np.einsum("nii->ni", gram))
     return out
 
@@ -243,7 +254,7 @@ def kendall_matrix(X):
     version of Kendall's tau (Nelsen 2006, Sec. 5.1.1). The sums of sign
     products form a Gram matrix, computed for all channel pairs at once with
     one matrix product per lag ``l - k``: O(T^2 m^2) per motion, vectorised
-    over the motions of a batch.
+    over the motions of a batch, in exact integer arithmetic.
 
     Parameters
     ----------
