@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from sklearn import config_context
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin
 from sklearn.metrics import accuracy_score, make_scorer
 from sklearn.model_selection import (
@@ -690,3 +691,29 @@ def test_scorers_pickle():
     X = _motions(y)
     clf = MeanSequenceClassifier().fit(X, y)
     assert restored(clf, X, y) == recognition_rate_scorer(clf, X, y) == 1.0
+
+
+def test_scorers_and_splitter_under_metadata_routing():
+    """With metadata routing on, the splitter and scorers still work."""
+    y = _labels([4, 4])
+    X = _motions(y)
+    groups = np.tile([0, 1], 4)
+    with config_context(enable_metadata_routing=True):
+        result = cross_validate(
+            MeanSequenceClassifier(),
+            X,
+            y,
+            cv=InvertedStratifiedKFold(4),
+            scoring={"rate": recognition_rate_scorer, "rej": rejection_rate_scorer},
+        )
+        by_subject = cross_val_score(
+            MeanSequenceClassifier(),
+            X,
+            y,
+            cv=LeaveOneGroupOut(),
+            params={"groups": groups},
+            scoring=recognition_rate_scorer,
+        )
+    assert np.all(result["test_rate"] == 1.0)
+    assert np.all(result["test_rej"] == 0.0)
+    assert by_subject.shape == (2,)
