@@ -431,7 +431,8 @@ def _rejected(y_pred, unknown_label):
     """Boolean mask of the predictions equal to ``unknown_label``."""
     if unknown_label is None:
         return np.zeros(y_pred.shape[0], dtype=bool)
-    return np.asarray(y_pred == unknown_label, dtype=bool).reshape(y_pred.shape)
+    # An object array compares element by element whatever the label types.
+    return np.asarray(y_pred.astype(object) == unknown_label, dtype=bool)
 
 
 def _mean(mask, sample_weight):
