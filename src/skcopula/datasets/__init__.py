@@ -1,5 +1,17 @@
 """Datasets: a synthetic glove generator, readers and public-archive fetchers."""
 
+from ._fetchers import UEA_BASE_URL, fetch_uea, get_data_home
 from ._generator import CHANNELS, GRASPS, IN_HAND_MANIPULATIONS, make_hand_motions
+from ._readers import read_trials, read_ts
 
-__all__ = ["CHANNELS", "GRASPS", "IN_HAND_MANIPULATIONS", "make_hand_motions"]
+__all__ = [
+    "CHANNELS",
+    "GRASPS",
+    "IN_HAND_MANIPULATIONS",
+    "UEA_BASE_URL",
+    "fetch_uea",
+    "get_data_home",
+    "make_hand_motions",
+    "read_trials",
+    "read_ts",
+]
