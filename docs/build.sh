@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Build the documentation site; every Sphinx warning is an error.
+#
+#   docs/build.sh            incremental build into docs/_build/html
+#   docs/build.sh --clean    remove generated pages and the gallery first
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+cd "$here"
+if [[ "${1:-}" == "--clean" ]]; then
+    rm -rf _build auto_examples gen_modules sg_execution_times.rst
+fi
+export MPLBACKEND=Agg
+exec python -m sphinx -W --keep-going -b html -j 1 . _build/html
