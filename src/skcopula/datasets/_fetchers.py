@@ -95,8 +95,8 @@ def _download(name, folder, url, known_hash):
 def _extract(name, zip_path, folder):
     """Extract ``{name}_TRAIN.ts`` and ``{name}_TEST.ts`` from the zip."""
     wanted = {
-        f"{name}_train.ts": f"{name}_TRAIN.ts",
-        f"{name}_test.ts": f"{name}_TEST.ts",
+        f"{name.lower()}_train.ts": f"{name}_TRAIN.ts",
+        f"{name.lower()}_test.ts": f"{name}_TEST.ts",
     }
     try:
         archive = zipfile.ZipFile(zip_path)

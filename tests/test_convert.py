@@ -1,0 +1,95 @@
+"""Tests of skcopula.convert: round trips with unequal lengths."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from skcopula.convert import (
+    from_aeon,
+    from_hmmlearn,
+    from_long_dataframe,
+    from_tslearn,
+    to_aeon,
+    to_hmmlearn,
+    to_long_dataframe,
+    to_tslearn,
+)
+
+
+@pytest.fixture
+def unequal():
+    rng = np.random.default_rng(0)
+    return [rng.normal(size=(n, 3)) for n in (4, 7, 5)]
+
+
+def _same(a, b):
+    assert len(a) == len(b)
+    for x, z in zip(a, b, strict=True):
+        np.testing.assert_array_equal(np.asarray(x), np.asarray(z))
+
+
+def test_aeon_round_trip_unequal(unequal):
+    """to_aeon gives (m, T_i) arrays; from_aeon restores the motions."""
+    Xa = to_aeon(unequal)
+    assert [a.shape for a in Xa] == [(3, 4), (3, 7), (3, 5)]
+    np.testing.assert_array_equal(Xa[1], unequal[1].T)
+    _same(from_aeon(Xa), unequal)
+
+
+def test_aeon_round_trip_equal():
+    """Equal lengths give aeon's numpy3D (n, m, T)."""
+    X = np.arange(24.0).reshape(2, 4, 3)
+    Xa = to_aeon(X)
+    assert Xa.shape == (2, 3, 4) and Xa[1, 2, 3] == X[1, 3, 2]
+    np.testing.assert_array_equal(from_aeon(Xa), X)
+
+
+def test_tslearn_round_trip_unequal(unequal):
+    """tslearn's array is NaN-padded at the end and round-trips."""
+    Xt = to_tslearn(unequal)
+    assert Xt.shape == (3, 7, 3)
+    assert np.isnan(Xt[0, 4:]).all() and not np.isnan(Xt[1]).any()
+    _same(from_tslearn(Xt), unequal)
+
+
+def test_hmmlearn_round_trip_unequal(unequal):
+    """hmmlearn's concatenated frames and lengths round-trip."""
+    frames, lengths = to_hmmlearn(unequal)
+    assert frames.shape == (16, 3) and lengths.tolist() == [4, 7, 5]
+    np.testing.assert_array_equal(frames[4:11], unequal[1])
+    _same(from_hmmlearn(frames, lengths), unequal)
+
+
+def test_long_dataframe_round_trip_unequal(unequal):
+    """The long table has id, time and channels, and round-trips."""
+    df = to_long_dataframe(unequal, channel_names=["a", "b", "c"], ids=[10, 11, 12])
+    assert df.columns.tolist() == ["id", "time", "a", "b", "c"]
+    assert len(df) == 16 and df["time"].max() == 6
+    shuffled = df.sample(frac=1.0, random_state=0)  # order must not matter
+    motions, ids = from_long_dataframe(shuffled)
+    order = np.argsort(ids)
+    assert ids[order].tolist() == [10, 11, 12]
+    _same([motions[i] for i in order], unequal)
+    assert list(motions[0].columns) == ["a", "b", "c"]
+
+
+def test_long_dataframe_uses_frame_columns():
+    """DataFrame motions keep their column names in the long table."""
+    m = pd.DataFrame({"x": [1.0, 2.0], "y": [3.0, 4.0]})
+    assert to_long_dataframe([m, m]).columns.tolist() == ["id", "time", "x", "y"]
+
+
+def test_converters_reject_bad_input(unequal):
+    """Malformed inputs raise ValueError naming the problem."""
+    with pytest.raises(ValueError, match="lengths sum to 10"):
+        from_hmmlearn(np.zeros((16, 3)), [5, 5])
+    with pytest.raises(ValueError, match="positive integers"):
+        from_hmmlearn(np.zeros((4, 3)), [4.0])
+    with pytest.raises(ValueError, match="3-D aeon collection"):
+        from_aeon(np.zeros((3, 4)))
+    with pytest.raises(ValueError, match="only NaN padding"):
+        from_tslearn(np.full((1, 2, 3), np.nan))
+    with pytest.raises(ValueError, match="no column 'id'"):
+        from_long_dataframe(pd.DataFrame({"time": [0], "a": [1.0]}))
+    with pytest.raises(ValueError, match="channel_names has 2 names for 3"):
+        to_long_dataframe(unequal, channel_names=["a", "b"])
