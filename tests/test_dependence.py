@@ -432,3 +432,14 @@ def test_dependence_matrix_on_vmg30_recordings():
         np.testing.assert_array_equal(np.einsum("nii->ni", mats), 1.0)
         off = mats[constant[:, :, np.newaxis] & ~np.eye(31, dtype=bool)]
         np.testing.assert_array_equal(off, 0.0)
+
+
+@pytest.mark.parametrize("scale", [1.0, 0.37, 2.0**40, 2.0**60])
+def test_spearman_matrix_equals_scipy_at_any_scale(scale):
+    """Integer, fractional and huge values (both sorting paths) agree with scipy."""
+    rng = np.random.default_rng(5)
+    motion = rng.integers(-20, 20, size=(50, 4)) * scale
+    motion[:, 3] += scale * 1000.0
+    np.testing.assert_allclose(
+        spearman_matrix(motion), spearmanr(motion).statistic, atol=1e-12
+    )

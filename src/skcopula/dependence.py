@@ -51,6 +51,8 @@ __all__ = [
 # Upper bound (bytes) of the temporary arrays of the O(T^2) and O(m^2 T)
 # kernels; batches are cut into chunks of motions that fit.
 _CHUNK_BYTES = 1 << 25
+# Chunk size of the rank computation, small enough to stay in cache.
+_RANK_CHUNK_BYTES = 1 << 19
 
 
 def _as_batches(X):
@@ -85,45 +87,79 @@ def _apply(X, kernel):
     return out[0] if single else out
 
 
-def _chunks(n_motions, bytes_per_motion):
-    """Yield slices of motions whose temporaries stay under ``_CHUNK_BYTES``."""
-    step = max(1, _CHUNK_BYTES // max(1, bytes_per_motion))
+def _chunks(n_motions, bytes_per_motion, limit=None):
+    """Yield slices of motions whose temporaries stay under ``limit`` bytes."""
+    limit = _CHUNK_BYTES if limit is None else limit
+    step = max(1, limit // max(1, bytes_per_motion))
     for start in range(0, n_motions, step):
         yield slice(start, min(start + step, n_motions))
 
 
-def _centred_midranks(batch):
-    """Mid-ranks minus their mean, channel-major: ``(n, m, T)`` -> ``(n, m, T)``.
+def _sort_rows(values):
+    """Sort every row of a 2-D array; return ``(order, sorted_values)``.
 
-    One ``argsort`` of the whole batch. In sorted order a run of equal values
-    (a tie group) occupies positions ``start .. start + count - 1`` and every
-    member gets the mid-rank ``start + (count - 1) / 2``; the result is
-    scattered back to the original frame order. Mid-ranks are half-integers
-    and so is their mean ``(T - 1) / 2`` (0-based), hence every value here is
-    exact in float64.
+    ``order`` holds flat indices into ``values.ravel()``. When the values are
+    integers of a small enough range (quantised sensors, the normal case)
+    each one is packed with its frame index into one int64 key and a plain
+    ``np.sort`` of the keys, which is faster than ``np.argsort``, gives both
+    the order and the sorted values exactly. Otherwise ``np.argsort``.
+    """
+    n_rows, n_frames = values.shape
+    row_start = np.arange(0, values.size, n_frames).reshape(-1, 1)
+    bits = max(1, int(n_frames - 1).bit_length())
+    low, high = values.min(), values.max()
+    # Below 2**53 the shifted integers are exact in float64, and below
+    # 2**(62 - bits) the packed keys fit in an int64.
+    small = high - low < 2.0 ** min(53, 62 - bits)
+    if small and np.array_equal(values, np.rint(values)):
+        keys = (values - low).astype(np.int64)
+        keys <<= bits
+        keys |= np.arange(n_frames)
+        keys.sort(axis=-1)
+        order = keys & ((1 << bits) - 1)
+        keys >>= bits
+        sorted_values = keys
+    else:
+        order = np.argsort(values, axis=-1)
+        sorted_values = None
+    order += row_start
+    order = order.ravel()
+    if sorted_values is None:
+        sorted_values = values.ravel()[order]
+    return order, sorted_values.ravel()
+
+
+def _centred_midranks(batch):
+    """Mid-ranks minus their mean, channel-major: ``(n, T, m)`` -> ``(n, m, T)``.
+
+    One sort of every channel (see :func:`_sort_rows`). In sorted order a run
+    of equal values (a tie group) occupies positions ``start .. start +
+    count - 1`` and every member gets the mid-rank ``start + (count - 1) /
+    2``; the result is scattered back to the original frame order. Mid-ranks
+    are half-integers and so is their mean ``(T - 1) / 2`` (0-based), hence
+    every value here is exact in float64.
     """
     values = np.ascontiguousarray(batch.transpose(0, 2, 1))
-    n_frames = values.shape[-1]
+    shape = values.shape
+    n_frames = shape[-1]
     size = values.size
-    order = np.argsort(values, axis=-1)
-    row_start = np.arange(0, size, n_frames).reshape(values.shape[:-1] + (1,))
-    flat_order = (order + row_start).ravel()
-    sorted_values = values.ravel()[flat_order]
+    order, sorted_values = _sort_rows(values.reshape(-1, n_frames))
     new_group = np.empty(size, dtype=bool)
     np.not_equal(sorted_values[1:], sorted_values[:-1], out=new_group[1:])
     new_group[::n_frames] = True
     ranks = np.empty(size)
     if new_group.all():  # no ties: the ordinal rank is the mid-rank
-        ranks[flat_order] = np.tile(
+        ranks[order] = np.tile(
             np.arange(n_frames) - (n_frames - 1) / 2, size // n_frames
         )
-        return ranks.reshape(values.shape)
+        return ranks.reshape(shape)
     starts = np.flatnonzero(new_group)
     counts = np.diff(starts, append=size)
     # Mid-ranks as positions in the flattened batch, then shifted per row.
-    ranks[flat_order] = np.repeat(starts + (counts - 1) * 0.5, counts)
-    ranks = ranks.reshape(values.shape)
-    ranks -= row_start + (n_frames - 1) / 2
+    ranks[order] = np.repeat(starts + (counts - 1) * 0.5, counts)
+    ranks = ranks.reshape(shape)
+    ranks -= np.arange(0, size, n_frames).reshape(shape[:-1] + (1,))
+    ranks -= (n_frames - 1) / 2
     return ranks
 
 
@@ -146,8 +182,12 @@ def _normalised_gram(gram, weights):
 
 
 def _spearman_batch(batch):
-    ranks = _centred_midranks(batch)
-    cov = np.matmul(ranks, ranks.transpose(0, 2, 1))
+    n, n_frames, m = batch.shape
+    cov = np.empty((n, m, m))
+    # Small chunks of motions keep the rank temporaries in cache.
+    for part in _chunks(n, 8 * n_frames * m, _RANK_CHUNK_BYTES):
+        ranks = _centred_midranks(batch[part])
+        np.matmul(ranks, ranks.transpose(0, 2, 1), out=cov[part])
     # Sums of products of half-integers: exact, so a constant channel has a
     # variance of exactly 0 and any other one of at least 1/2.
     return _normalised_gram(cov, np.einsum("nii->ni", cov))
