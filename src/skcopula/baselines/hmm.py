@@ -39,10 +39,9 @@ def _log_emissions(model, frames):
     """
     n, m = frames.shape
     out = np.full((n, model.n_components), -np.inf)
-    covars = np.asarray(model.covars_)  # full matrices for every type
     const = m * np.log(2 * np.pi)
     if model.covariance_type in ("diag", "spherical"):
-        var = np.diagonal(covars, axis1=1, axis2=2)  # (S, m)
+        var = _state_variances(model)
         ok = np.isfinite(var).all(axis=1) & (var > 0).all(axis=1)
         if ok.any():
             v = var[ok]
@@ -51,6 +50,7 @@ def _log_emissions(model, frames):
                 const + np.log(v).sum(axis=1) + (diff2 / v).sum(axis=2)
             )
         return out
+    covars = np.asarray(model.covars_)  # (S, m, m) for "full" and "tied"
     for s in range(model.n_components):
         try:
             chol = np.linalg.cholesky(covars[s])
@@ -62,6 +62,19 @@ def _log_emissions(model, frames):
         z = solve_triangular(chol, (frames - model.means_[s]).T, lower=True)
         out[:, s] = -0.5 * (const + (z**2).sum(axis=0)) - np.log(diag).sum()
     return out
+
+
+def _state_variances(model):
+    """Return the (n_states, n_features) variances of a diag/spherical model.
+
+    Read from the stored parameters: hmmlearn 0.3's ``covars_`` property has
+    the wrong shape for spherical models fitted by EM.
+    """
+    stored = np.asarray(model._covars_, dtype=np.float64)
+    shape = (model.n_components, model.n_features)
+    if stored.ndim == 1:
+        stored = stored[:, None]
+    return np.broadcast_to(stored, shape)
 
 
 def _logsumexp(a, axis):

@@ -91,9 +91,10 @@ def _local_linear_models(times, frames, memberships):
     for i in range(n_clusters):
         w = memberships[:, i]
         gram = (phi * w[:, None]).T @ phi
-        # A tiny ridge on the slope keeps the system solvable when a cluster's
-        # weight sits on one instant; it then gives the flat local model.
-        gram[0, 0] += 1e-10 * (np.trace(gram) + 1.0)
+        # When a cluster's weight sits on one instant the slope is not
+        # determined; a tiny ridge on it then gives the flat local model.
+        if np.linalg.cond(gram) > 1e12:
+            gram[0, 0] += 1e-10 * (np.trace(gram) + 1.0)
         rhs = (phi * w[:, None]).T @ frames
         coef = np.linalg.solve(gram, rhs)
         slopes[i], intercepts[i] = coef
