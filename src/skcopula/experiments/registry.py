@@ -1,0 +1,279 @@
+"""The methods the benchmark can compare, by name.
+
+A *method* is a name and a factory: ``factory(random_state=None)`` returns a
+fresh :class:`~sklearn.pipeline.Pipeline` whose first step is a
+:class:`~skcopula.LowPassResampler` named ``"lowpassresampler"`` (as
+:func:`~sklearn.pipeline.make_pipeline` names it), so that the benchmark can
+sweep the number of re-sampled points through the parameter
+``lowpassresampler__n_points``, the x-axis of the paper's Figs. 7-11.
+
+The four methods of the paper (Section IV) are registered with
+``paper=True`` and are the benchmark's default: ``EC`` (the paper's
+:class:`~skcopula.CopulaTemplateClassifier` with its defaults), ``TC``,
+``GMM`` and ``HMM`` (the baselines of :mod:`skcopula.baselines` with their
+defaults). ``HMM-paper`` is the HMM under
+:data:`~skcopula.baselines.PAPER_HMM_PARAMS`, the configuration that collapses
+with one training motion per class as the paper's HMM did.
+
+Further methods (variants of the copula classifier, other sequence
+classifiers) are added by name with :func:`register_method`, either by a
+user at run time or in :data:`_BUILTIN_METHODS` below.
+"""
+
+from dataclasses import dataclass
+
+from sklearn.pipeline import Pipeline, make_pipeline
+
+from ..classification import CopulaTemplateClassifier
+from ..preprocessing import LowPassResampler
+
+__all__ = [
+    "N_POINTS_PARAM",
+    "Method",
+    "available_methods",
+    "get_method",
+    "make_method",
+    "paper_methods",
+    "register_method",
+]
+
+#: Pipeline parameter of the number of re-sampled points.
+N_POINTS_PARAM = "lowpassresampler__n_points"
+
+
+@dataclass(frozen=True)
+class Method:
+    """A registered method: its name, factory and description.
+
+    Parameters
+    ----------
+    name : str
+        Name used on the command line (``--methods``) and in the tables.
+    factory : callable
+        ``factory(random_state=None)`` returning a fresh Pipeline.
+    paper : bool
+        Whether the method is one of the paper's four (the default set).
+    description : str
+        One line for ``skcopula benchmark --list-methods`` and the docs.
+    """
+
+    name: str
+    factory: object
+    paper: bool = False
+    description: str = ""
+
+
+_REGISTRY: dict[str, Method] = {}
+
+
+def register_method(name, factory, *, paper=False, description="", replace=False):
+    """Register a method under ``name``.
+
+    Parameters
+    ----------
+    name : str
+        Name of the method; letters, digits, ``-``, ``_`` and ``.`` only (no
+        commas: ``--methods`` is a comma list).
+    factory : callable
+        ``factory(random_state=None)`` returning a
+        :class:`~sklearn.pipeline.Pipeline` whose first step is a
+        :class:`~skcopula.LowPassResampler` named ``"lowpassresampler"``.
+    paper : bool, default=False
+        Whether the method is one of the paper's (run by default).
+    description : str, default=""
+        One-line description.
+    replace : bool, default=False
+        Allow replacing a method already registered under ``name``.
+
+    Returns
+    -------
+    method : Method
+        The registered method.
+
+    Examples
+    --------
+    >>> from sklearn.pipeline import make_pipeline
+    >>> from skcopula import CopulaTemplateClassifier, LowPassResampler
+    >>> from skcopula.experiments.registry import register_method, get_method
+    >>> def max_norm(random_state=None):
+    ...     return make_pipeline(LowPassResampler(), CopulaTemplateClassifier(t=float("inf")))
+    >>> _ = register_method(
+    ...     "EC-max", max_norm, description="EC, max-norm distance", replace=True
+    ... )
+    >>> get_method("EC-max").description
+    'EC, max-norm distance'
+    """
+    if not isinstance(name, str) or not name:
+        raise TypeError(f"name must be a non-empty str; got {name!r}.")
+    bad = set(name) - set(
+        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_."
+    )
+    if bad:
+        raise ValueError(
+            f"Method name {name!r} has characters other than letters, digits, "
+            f"'-', '_' and '.': {sorted(bad)}."
+        )
+    if name.lower() == "all":
+        raise ValueError("'all' is reserved: --methods all runs every method.")
+    if not callable(factory):
+        raise TypeError(f"factory must be callable; got {factory!r}.")
+    if name in _REGISTRY and not replace:
+        raise ValueError(
+            f"A method named {name!r} is already registered; pass replace=True "
+            "to replace it."
+        )
+    method = Method(name, factory, bool(paper), str(description))
+    _REGISTRY[name] = method
+    return method
+
+
+def available_methods():
+    """Names of every registered method, in registration order.
+
+    Returns
+    -------
+    names : list of str
+
+    Examples
+    --------
+    >>> from skcopula.experiments.registry import available_methods
+    >>> available_methods()[:4]
+    ['EC', 'TC', 'GMM', 'HMM']
+    """
+    return list(_REGISTRY)
+
+
+def paper_methods():
+    """Names of the paper's methods (the benchmark's default).
+
+    Returns
+    -------
+    names : list of str
+
+    Examples
+    --------
+    >>> from skcopula.experiments.registry import paper_methods
+    >>> paper_methods()
+    ['EC', 'TC', 'GMM', 'HMM']
+    """
+    return [name for name, method in _REGISTRY.items() if method.paper]
+
+
+def get_method(name):
+    """Return the registered method ``name``.
+
+    Parameters
+    ----------
+    name : str
+
+    Returns
+    -------
+    method : Method
+
+    Raises
+    ------
+    KeyError
+        If no method is registered under ``name``; the message lists them.
+
+    Examples
+    --------
+    >>> from skcopula.experiments.registry import get_method
+    >>> get_method("EC").paper
+    True
+    """
+    try:
+        return _REGISTRY[name]
+    except KeyError:
+        raise KeyError(
+            f"Unknown method {name!r}; registered methods: "
+            f"{', '.join(available_methods())}."
+        ) from None
+
+
+def make_method(name, *, random_state=None):
+    """Build a fresh pipeline of the method ``name``.
+
+    Parameters
+    ----------
+    name : str
+        A registered method.
+    random_state : int or None, default=None
+        Passed to the factory.
+
+    Returns
+    -------
+    pipeline : Pipeline
+        With a ``lowpassresampler__n_points`` parameter.
+
+    Examples
+    --------
+    >>> from skcopula.experiments.registry import make_method
+    >>> pipe = make_method("EC")
+    >>> pipe.set_params(lowpassresampler__n_points=15).named_steps["lowpassresampler"].n_points
+    15
+    """
+    pipeline = get_method(name).factory(random_state=random_state)
+    if not isinstance(pipeline, Pipeline) or N_POINTS_PARAM not in pipeline.get_params(
+        deep=True
+    ):
+        raise TypeError(
+            f"The factory of method {name!r} must return a Pipeline whose first "
+            f"step is a LowPassResampler named 'lowpassresampler' (parameter "
+            f"{N_POINTS_PARAM!r}); got {pipeline!r}."
+        )
+    return pipeline
+
+
+# --------------------------------------------------------------------------
+# Built-in methods
+
+
+def _ec(random_state=None):
+    return make_pipeline(LowPassResampler(), CopulaTemplateClassifier())
+
+
+def _tc(random_state=None):
+    from ..baselines import TimeClusteringClassifier
+
+    return make_pipeline(
+        LowPassResampler(), TimeClusteringClassifier(random_state=random_state)
+    )
+
+
+def _gmm(random_state=None):
+    from ..baselines import GMMSequenceClassifier
+
+    return make_pipeline(
+        LowPassResampler(), GMMSequenceClassifier(random_state=random_state)
+    )
+
+
+def _hmm(random_state=None):
+    from ..baselines import HMMSequenceClassifier
+
+    return make_pipeline(
+        LowPassResampler(), HMMSequenceClassifier(random_state=random_state)
+    )
+
+
+def _hmm_paper(random_state=None):
+    from ..baselines import PAPER_HMM_PARAMS, HMMSequenceClassifier
+
+    return make_pipeline(
+        LowPassResampler(),
+        HMMSequenceClassifier(random_state=random_state, **PAPER_HMM_PARAMS),
+    )
+
+
+#: The methods registered when the package is imported: ``(name, factory,
+#: paper, description)``. New variants of the copula classifier go here.
+_BUILTIN_METHODS = [
+    ("EC", _ec, True, "Empirical copula templates (the paper's method, defaults)"),
+    ("TC", _tc, True, "Time Clustering (fuzzy c-means + Takagi-Sugeno models)"),
+    ("GMM", _gmm, True, "Time-indexed Gaussian mixture per class"),
+    ("HMM", _hmm, True, "Gaussian HMM per class (diagonal, variance floor)"),
+    ("HMM-paper", _hmm_paper, False, "Gaussian HMM, the paper's collapsing setup"),
+]
+
+for _name, _factory, _paper, _description in _BUILTIN_METHODS:
+    register_method(_name, _factory, paper=_paper, description=_description)
