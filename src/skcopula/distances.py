@@ -9,7 +9,9 @@ import math
 
 import numpy as np
 
-__all__ = ["template_thresholds", "tnorm_distances"]
+from .riemann import log_euclidean_distances, riemann_distances
+
+__all__ = ["dependence_distances", "template_thresholds", "tnorm_distances"]
 
 _CHUNK_ENTRIES = 4_000_000  # bound on the temporary (chunk, n_templates, m*m)
 
@@ -111,3 +113,43 @@ def template_thresholds(P, alpha):
     if not alpha > 0:
         raise ValueError(f"alpha must be positive; got {alpha!r}.")
     return np.abs(P).sum(axis=(1, 2)) / alpha
+
+
+METRICS = ("tnorm", "log_euclidean", "riemann")
+"""Names of the distances :func:`dependence_distances` knows."""
+
+
+def dependence_distances(U, P, *, metric="tnorm", t=2.0):
+    """Distance between dependence matrices under a named metric.
+
+    Parameters
+    ----------
+    U : array-like of shape (n_motions, m, m) or (m, m)
+        Dependence matrices of the observed motions.
+    P : array-like of shape (n_templates, m, m) or (m, m)
+        Templates.
+    metric : {"tnorm", "log_euclidean", "riemann"}, default="tnorm"
+        ``"tnorm"`` is eq. 10 (:func:`tnorm_distances`, order ``t``);
+        the others are the SPD distances of :mod:`skcopula.riemann` (give
+        them shrunk matrices).
+    t : float, default=2.0
+        Order of the t-norm; ignored by the other metrics.
+
+    Returns
+    -------
+    D : ndarray of shape (n_motions, n_templates)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.distances import dependence_distances
+    >>> dependence_distances(np.diag([np.e, 1.0]), np.eye(2), metric="riemann")
+    array([[1.]])
+    """
+    if metric == "tnorm":
+        return tnorm_distances(U, P, t)
+    if metric == "log_euclidean":
+        return log_euclidean_distances(U, P)
+    if metric == "riemann":
+        return riemann_distances(U, P)
+    raise ValueError(f"metric must be one of {list(METRICS)}; got {metric!r}.")
