@@ -196,6 +196,16 @@ def _escape_fitted_names(app, what, name, obj, options, lines):
             lines[k] = "".join(parts)
 
 
+def _always_reread_optional(app, env, added, changed, removed):
+    """Re-read the pages with optional entries: the set of pages may change."""
+    return [
+        doc
+        for doc in env.found_docs
+        if (path := Path(env.doc2path(doc))).suffix == ".rst"
+        and ".. optional::" in path.read_text(encoding="utf-8")
+    ]
+
+
 _REQUEST_METHOD = re.compile(r"^set_\w+_request$")
 
 
@@ -208,5 +218,6 @@ def _skip_member(app, what, name, obj, skip, options):
 
 def setup(app):
     app.connect("source-read", _optional_pages)
+    app.connect("env-get-outdated", _always_reread_optional)
     app.connect("autodoc-skip-member", _skip_member)
     app.connect("autodoc-process-docstring", _escape_fitted_names)
