@@ -58,12 +58,22 @@ def glove_like(n_motions, n_frames, n_channels, seed=0):
 
 def best_time(func, repeat):
     """Best wall time of ``repeat`` calls of ``func``."""
-    times = []
+    return best_times({"f": func}, repeat)["f"]
+
+
+def best_times(funcs, repeat):
+    """Best wall time of each function, timed in interleaved rounds.
+
+    Interleaving spreads the load of a shared machine over all candidates
+    instead of letting it fall on whichever runs during a busy spell.
+    """
+    best = dict.fromkeys(funcs, np.inf)
     for _ in range(repeat):
-        start = time.perf_counter()
-        func()
-        times.append(time.perf_counter() - start)
-    return min(times)
+        for name, func in funcs.items():
+            start = time.perf_counter()
+            func()
+            best[name] = min(best[name], time.perf_counter() - start)
+    return best
 
 
 def scipy_spearman_loop(X):
@@ -137,25 +147,22 @@ def main(argv=None):
     n_still = int((np.ptp(X, axis=1) == 0).sum())
     print(f"      {n_still} constant (motion, channel) columns")
     print(f"numpy {np.__version__}, python {platform.python_version()}")
-    print(f"best of {args.repeat} repeats\n")
+    print(f"best of {args.repeat} interleaved repeats\n")
 
     # Same answer first, then the times.
     ours = spearman_matrix(X)
     np.testing.assert_allclose(ours, scipy_spearman_loop(X), atol=1e-12)
 
-    rows = {
-        "spearman_matrix (engine)": best_time(lambda: spearman_matrix(X), args.repeat),
-        "lower bound (argsort + matmul)": best_time(
-            lambda: lower_bound(X), args.repeat
-        ),
-        "pandas corr loop": best_time(
-            lambda: pandas_spearman_loop(X), max(2, args.repeat // 2)
-        ),
-        "scipy spearmanr loop": best_time(
-            lambda: scipy_spearman_loop(X), max(2, args.repeat // 2)
-        ),
-        "literal eq. 5-8 (scaled)": literal_time(X, args.literal_pairs, rng),
-    }
+    rows = best_times(
+        {
+            "spearman_matrix (engine)": lambda: spearman_matrix(X),
+            "lower bound (argsort + matmul)": lambda: lower_bound(X),
+            "pandas corr loop": lambda: pandas_spearman_loop(X),
+            "scipy spearmanr loop": lambda: scipy_spearman_loop(X),
+        },
+        args.repeat,
+    )
+    rows["literal eq. 5-8 (scaled)"] = literal_time(X, args.literal_pairs, rng)
     engine = rows["spearman_matrix (engine)"]
     print(f"{'Spearman, whole batch':34s} {'seconds':>10s} {'x engine':>10s}")
     for name, seconds in rows.items():

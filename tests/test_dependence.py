@@ -342,7 +342,7 @@ def test_dependence_matrix_unequal_lengths_equal_per_motion(measure):
     np.testing.assert_array_equal(dependence_matrix(frames, measure=measure), out)
 
 
-@pytest.mark.parametrize("measure", ["kendall", "gini"])
+@pytest.mark.parametrize("measure", ["spearman", "kendall", "gini"])
 def test_dependence_matrix_chunks_give_the_same_result(measure, monkeypatch):
     """Cutting a batch into chunks of motions to bound memory changes nothing."""
     rng = np.random.default_rng(3)

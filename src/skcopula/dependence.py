@@ -48,11 +48,10 @@ __all__ = [
     "spearman_matrix",
 ]
 
-# Upper bound (bytes) of the temporary arrays of the O(T^2) and O(m^2 T)
-# kernels; batches are cut into chunks of motions that fit.
-_CHUNK_BYTES = 1 << 25
-# Chunk size of the rank computation, small enough to stay in cache.
-_RANK_CHUNK_BYTES = 1 << 19
+# Size (bytes) of the temporary arrays of one chunk of motions. Batches are
+# cut into chunks this small so that the temporaries stay in cache (measured
+# faster than whole batches) and memory stays bounded for any batch.
+_CHUNK_BYTES = 1 << 20
 
 
 def _as_batches(X):
@@ -87,10 +86,9 @@ def _apply(X, kernel):
     return out[0] if single else out
 
 
-def _chunks(n_motions, bytes_per_motion, limit=None):
-    """Yield slices of motions whose temporaries stay under ``limit`` bytes."""
-    limit = _CHUNK_BYTES if limit is None else limit
-    step = max(1, limit // max(1, bytes_per_motion))
+def _chunks(n_motions, bytes_per_motion):
+    """Yield slices of motions whose temporaries stay under ``_CHUNK_BYTES``."""
+    step = max(1, _CHUNK_BYTES // max(1, bytes_per_motion))
     for start in range(0, n_motions, step):
         yield slice(start, min(start + step, n_motions))
 
@@ -185,7 +183,7 @@ def _spearman_batch(batch):
     n, n_frames, m = batch.shape
     cov = np.empty((n, m, m))
     # Small chunks of motions keep the rank temporaries in cache.
-    for part in _chunks(n, 8 * n_frames * m, _RANK_CHUNK_BYTES):
+    for part in _chunks(n, 8 * n_frames * m):
         ranks = _centred_midranks(batch[part])
         np.matmul(ranks, ranks.transpose(0, 2, 1), out=cov[part])
     # Sums of products of half-integers: exact, so a constant channel has a
