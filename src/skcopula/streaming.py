@@ -175,14 +175,21 @@ class StreamingRecognizer:
 
     def _push(self, x):
         """Insert one frame ``x`` (m,), dropping the oldest of a full window."""
-        values, ranks, pos = self._values, self._ranks, self._pos
+        values, ranks, pos, count = self._values, self._ranks, self._pos, self._count
         if self.mode_ == "incremental":
-            y = values[pos].copy()
-            values[pos] = np.nan  # the leaving slot takes no part below
-            gt_x = values > x
-            eq_x = values == x
-            ranks += gt_x + 0.5 * eq_x - (values > y) - 0.5 * (values == y)
-            ranks[pos] = 1.0 + (values < x).sum(axis=0) + 0.5 * eq_x.sum(axis=0)
+            # With s = sign(v - x): [v > x] + [v = x] / 2 = (1 + s) / 2, and the
+            # mid-rank of x among the others is 1 + (n_others - sum(s)) / 2.
+            if count == self.window:
+                y = values[pos].copy()
+                values[pos] = x  # its own sign is 0; its rank is set below
+                sx = np.sign(values - x)
+                ranks += 0.5 * (sx - np.sign(values - y))
+                ranks[pos] = 1.0 + 0.5 * (count - 1 - sx.sum(axis=0))
+            else:
+                values[pos] = x
+                sx = np.sign(values[: count + 1] - x)
+                ranks[:count] += 0.5 * (sx[:count] + 1.0)
+                ranks[pos] = 1.0 + 0.5 * (count - sx.sum(axis=0))
         values[pos] = x
         self._pos = (pos + 1) % self.window
         self._count = min(self._count + 1, self.window)

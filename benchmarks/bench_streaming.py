@@ -1,0 +1,79 @@
+"""Per-frame cost of live recognition: incremental Spearman vs naive recompute.
+
+Run: ``python benchmarks/bench_streaming.py [--window 300] [--channels 21]``
+
+A classifier with 23 templates (the paper's 13 grasps + 10 manipulations) of
+21 channels is fitted on random smooth motions; a stream is then fed frame by
+frame to :class:`skcopula.streaming.StreamingRecognizer` with ``hop=1`` (a
+decision at every frame), in incremental mode and in recompute mode
+(``spearman_matrix`` of the whole window at every frame). The script prints
+the mean cost per frame, the maximum sustainable frame rate and their ratio,
+measured side by side in one run; "ranks only" is the incremental rank
+upkeep alone (no decision), the floor of the per-frame cost.
+"""
+
+import argparse
+import time
+
+import numpy as np
+
+from skcopula import CopulaTemplateClassifier
+from skcopula.streaming import StreamingRecognizer
+
+
+def _classifier(rng, n_classes, n_channels):
+    X, y = [], []
+    for k in range(n_classes):
+        mix = rng.normal(size=(n_channels, n_channels))
+        for _ in range(2):
+            X.append(rng.normal(size=(400, n_channels)).cumsum(axis=0) @ mix)
+            y.append(k)
+    return CopulaTemplateClassifier().fit(X, y)
+
+
+def _per_frame(live, stream):
+    live.reset()
+    live.update(stream[: live.window])  # fill the window first
+    rest = stream[live.window :]
+    start = time.perf_counter()
+    for frame in rest:
+        live.update(frame)
+    return (time.perf_counter() - start) / len(rest)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--window", type=int, default=300)
+    parser.add_argument("--channels", type=int, default=21)
+    parser.add_argument("--frames", type=int, default=2000)
+    parser.add_argument("--hop", type=int, default=1)
+    args = parser.parse_args(argv)
+    rng = np.random.default_rng(0)
+    clf = _classifier(rng, 23, args.channels)
+    stream = np.round(
+        rng.normal(size=(args.window + args.frames, args.channels)).cumsum(0)
+    )
+    rows = []
+    modes = (
+        ("incremental", True, args.hop),
+        ("recompute", False, args.hop),
+        ("ranks only", True, 10**9),  # rank upkeep without decisions
+    )
+    for mode, incremental, hop in modes:
+        live = StreamingRecognizer(
+            clf, window=args.window, hop=hop, incremental=incremental
+        )
+        cost = min(_per_frame(live, stream) for _ in range(3))
+        rows.append((mode, cost))
+    print(
+        f"window={args.window} channels={args.channels} hop={args.hop} "
+        f"templates=23 frames={args.frames} (best of 3)"
+    )
+    print(f"{'mode':<12} {'ms/frame':>9} {'max Hz':>9}")
+    for mode, cost in rows:
+        print(f"{mode:<12} {1e3 * cost:9.3f} {1.0 / cost:9.0f}")
+    print(f"speed-up of incremental over recompute: {rows[1][1] / rows[0][1]:.1f}x")
+
+
+if __name__ == "__main__":
+    main()
