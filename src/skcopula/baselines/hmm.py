@@ -177,10 +177,14 @@ class HMMSequenceClassifier(BaseSequenceClassifier):
         stay zero under Baum-Welch, and the states are initialised from equal
         time segments of the training motions. ``"ergodic"``: every
         transition allowed, hmmlearn's k-means initialisation.
-    covars_prior : float, default=1e-2
+    covars_prior : float, default=1.0
         Prior on the state covariances (hmmlearn's ``covars_prior``, in
         standardised units): the variance floor that acts at every EM step,
         keeping states seen in a few frames and constant channels finite.
+        The M-step gives ``(covars_prior + sum_t g_t (x_t - mu)^2) / sum_t
+        g_t`` (``g_t`` the state's posteriors), so the floor is
+        ``covars_prior`` divided by the frames the state explains: large for a
+        state seen in a few frames of one motion, negligible with much data.
     min_covar : float, default=1e-3
         hmmlearn's ``min_covar``: added at initialisation only.
     n_iter : int, default=20
@@ -260,7 +264,7 @@ class HMMSequenceClassifier(BaseSequenceClassifier):
         *,
         covariance_type="diag",
         topology="left-right",
-        covars_prior=1e-2,
+        covars_prior=1.0,
         min_covar=1e-3,
         n_iter=20,
         tol=1e-2,
