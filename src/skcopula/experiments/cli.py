@@ -250,6 +250,8 @@ def build_parser():
     bench.add_argument(
         "--list-methods", action="store_true", help="list the methods and exit"
     )
+    # Errors found after parsing are reported with the sub-command's usage.
+    bench.set_defaults(command_parser=bench)
     return parser
 
 
@@ -483,5 +485,5 @@ def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
     if args.command == "benchmark":
-        return _benchmark(args, parser)
+        return _benchmark(args, args.command_parser)
     parser.error(f"unknown command {args.command!r}")  # pragma: no cover
