@@ -14,7 +14,8 @@ import skcopula
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 API_PAGE = DOCS / "api.rst"
 
-# Modules that are the command line or the experiment scripts, not a library API.
+# The command line and the experiment scripts behind it are not held to the
+# library's docstring rules; their entry points are still on the API page.
 _NOT_API = ("skcopula.__main__", "skcopula.experiments")
 
 
