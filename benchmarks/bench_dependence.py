@@ -143,8 +143,8 @@ def main(argv=None):
     X = glove_like(args.motions, args.frames, args.channels, seed=args.seed)
     rng = np.random.default_rng(args.seed)
     n, T, m = X.shape
-    print(f"data: {n} motions x {T} frames x {m} channels, 8-bit quantised, ")
     n_still = int((np.ptp(X, axis=1) == 0).sum())
+    print(f"data: {n} motions x {T} frames x {m} channels, 8-bit quantised,")
     print(f"      {n_still} constant (motion, channel) columns")
     print(f"numpy {np.__version__}, python {platform.python_version()}")
     print(f"best of {args.repeat} interleaved repeats\n")
@@ -185,19 +185,24 @@ def main(argv=None):
     )
 
     print(f"\n{'other measures, whole batch':34s} {'seconds':>10s} {'x spearman':>10s}")
+    seconds = {}
     for name, func, rep in (
         ("kendall_matrix (tau-b)", kendall_matrix, 2),
         ("gini_matrix", gini_matrix, args.repeat),
         ("blomqvist_matrix", blomqvist_matrix, args.repeat),
     ):
-        seconds = best_time(lambda f=func: f(X), rep)
-        print(f"{name:34s} {seconds:10.4f} {seconds / engine:10.2f}")
-    pairs = [(i, j) for i in range(m) for j in range(i + 1, m)]
+        seconds[name] = best_time(lambda f=func: f(X), rep)
+        print(f"{name:34s} {seconds[name]:10.4f} {seconds[name] / engine:10.2f}")
+    n_loop = min(n, 5)
     start = time.perf_counter()
-    for i, j in pairs:
-        kendalltau(X[0, :, i], X[0, :, j])
-    scipy_tau = (time.perf_counter() - start) * n
+    for k in range(n_loop):
+        for i in range(m):
+            for j in range(i + 1, m):
+                kendalltau(X[k, :, i], X[k, :, j])
+    scipy_tau = (time.perf_counter() - start) * n / n_loop
     print(f"{'scipy kendalltau loop (scaled)':34s} {scipy_tau:10.4f}")
+    tau_ratio = scipy_tau / seconds["kendall_matrix (tau-b)"]
+    print(f"  scipy kendalltau loop / kendall_matrix = {tau_ratio:.1f}")
 
     print(f"\npredict one {T} x {m} motion against {args.classes} templates:")
     try:

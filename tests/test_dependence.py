@@ -369,6 +369,7 @@ def test_dependence_matrix_dispatches_every_measure():
         (np.array([[0.0, 1.0], [np.nan, 2.0], [1.0, 0.0]]), ValueError, "NaN"),
         (np.array([[0.0, 1.0], [np.inf, 2.0], [1.0, 0.0]]), ValueError, "infinity"),
         ([np.arange(5.0)], ValueError, "must be 2-D"),
+        (np.arange(5.0), ValueError, "collection of motions"),
         (np.zeros((0, 5, 3)), ValueError, "zero motions"),
         ([], ValueError, "zero motions"),
         (np.zeros((1, 3)), ValueError, "at least 2"),

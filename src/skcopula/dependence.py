@@ -51,7 +51,7 @@ __all__ = [
 # Size (bytes) of the temporary arrays of one chunk of motions. Batches are
 # cut into chunks this small so that the temporaries stay in cache (measured
 # faster than whole batches) and memory stays bounded for any batch.
-_CHUNK_BYTES = 1 << 20
+_CHUNK_BYTES = 1 << 19
 
 
 def _as_batches(X):
@@ -102,7 +102,7 @@ def _sort_rows(values):
     ``np.sort`` of the keys, which is faster than ``np.argsort``, gives both
     the order and the sorted values exactly. Otherwise ``np.argsort``.
     """
-    n_rows, n_frames = values.shape
+    n_frames = values.shape[1]
     row_start = np.arange(0, values.size, n_frames).reshape(-1, 1)
     bits = max(1, int(n_frames - 1).bit_length())
     low, high = values.min(), values.max()
