@@ -261,3 +261,21 @@ def test_run_benchmark_dask_backend_same_rates(small_data):
         got = run_benchmark(X, y, n_jobs=-1, **kwargs).results
     assert_allclose(got.rate, expected.rate)
     assert got[["method", "k", "fold"]].equals(expected[["method", "k", "fold"]])
+
+
+def test_run_benchmark_failed_cell_is_recorded(scratch_registry, small_data):
+    """A method that cannot run at some k gets NaN there and a recorded error."""
+    X, y, _ = small_data
+
+    def pyramid(random_state=None):
+        return make_pipeline(
+            LowPassResampler(), CopulaTemplateClassifier(pyramid=(1, 3))
+        )
+
+    register_method("EC-pyr3", pyramid)
+    res = run_benchmark(X, y, methods=["EC-pyr3"], n_points=[4, 8], n_splits=3)
+    assert res.results.query("k == 4").rate.isna().all()
+    assert res.results.query("k == 8").rate.notna().all()
+    assert res.best_k == {"EC-pyr3": 8}
+    assert [f[:2] for f in res.info["failures"]] == [("EC-pyr3", 4)]
+    assert "at least 6 frames" in res.info["failures"][0][2]

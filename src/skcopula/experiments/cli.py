@@ -439,6 +439,8 @@ def _benchmark(args, parser):
             parser.error(f"cannot use the dask scheduler {args.scheduler}: {exc}")
         raise
     info = result.info
+    for method, k, error in info["failures"]:
+        print(f"skcopula: {method} failed at k={k}: {error}", file=sys.stderr)
     protocol = (
         f"1/{args.n_splits} of every class trains, the rest tests"
         if args.protocol == "tenth"

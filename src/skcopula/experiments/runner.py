@@ -104,7 +104,8 @@ class BenchmarkResult:
         ``fit_s`` (modelling time), ``predict_s`` (recognition time),
         ``n_train``, ``n_test``.
     best_k : dict
-        Per method, the k of the highest mean rate (the smallest such k).
+        Per method, the k of the highest mean rate (the smallest such k);
+        a method that failed at every k is absent.
     best_method : str
         The method of the highest mean rate at its best k.
     classes : ndarray
@@ -114,6 +115,10 @@ class BenchmarkResult:
         folds of the first repeat (rows: true class, columns: predicted).
     protocol : str
         The protocol.
+    info : dict
+        ``n_motions``, ``n_classes``, ``n_splits``, ``repeats``, ``n_points``
+        and ``failures``: a list of ``(method, k, error)`` of the cells whose
+        cross-validation raised (their rows have NaN rates and times).
     """
 
     results: pd.DataFrame
@@ -228,6 +233,10 @@ def run_benchmark(
     and disables it in the pipelines. The re-sampling, which depends on ``k``,
     stays in the pipeline.
 
+    A (method, k) cell whose cross-validation raises (for example a
+    configuration that needs more re-sampled points than ``k``) does not stop
+    the run: its rows get NaN and the error is kept in ``info["failures"]``.
+
     Examples
     --------
     >>> import numpy as np
@@ -266,7 +275,7 @@ def run_benchmark(
     classes = np.unique(y)
     data = _prefilter(X, methods) if prefilter else dict.fromkeys(methods, X)
 
-    rows, best_k, best_cv, best_rate = [], {}, {}, {}
+    rows, best_k, best_cv, best_rate, failures = [], {}, {}, {}, []
     bar = tqdm(
         total=len(methods) * len(ks) * repeats,
         disable=not progress,
@@ -287,18 +296,23 @@ def run_benchmark(
                         pipeline.set_params(lowpassresampler__cutoff=None)
                     cv = make_cv(protocol, n_splits=n_splits, random_state=seed)
                     splits = list(cv.split(data[name], y, groups))
-                    out = cross_validate(
-                        pipeline,
-                        data[name],
-                        y,
-                        groups=groups,
-                        cv=splits,
-                        scoring=recognition_rate_scorer,
-                        n_jobs=n_jobs,
-                        return_estimator=r == 0,
-                        return_indices=r == 0,
-                        error_score="raise",
-                    )
+                    try:
+                        out = cross_validate(
+                            pipeline,
+                            data[name],
+                            y,
+                            groups=groups,
+                            cv=splits,
+                            scoring=recognition_rate_scorer,
+                            n_jobs=n_jobs,
+                            return_estimator=r == 0,
+                            return_indices=r == 0,
+                            error_score="raise",
+                        )
+                    except Exception as exc:  # noqa: BLE001 - recorded, reported
+                        failures.append((name, k, f"{type(exc).__name__}: {exc}"))
+                        nan = np.full(len(splits), np.nan)
+                        out = {"test_score": nan, "fit_time": nan, "score_time": nan}
                     if r == 0:
                         first = out
                     for fold, score in enumerate(out["test_score"]):
@@ -317,13 +331,20 @@ def run_benchmark(
                         )
                     rates.extend(out["test_score"])
                     bar.update()
-                mean = float(np.mean(rates))
+                if np.isnan(rates).all():
+                    continue
+                mean = float(np.nanmean(rates))
                 if name not in best_rate or mean > best_rate[name]:
                     best_rate[name], best_k[name], best_cv[name] = mean, k, first
     finally:
         bar.close()
 
-    best_method = max(methods, key=lambda m: best_rate[m])
+    if not best_rate:
+        raise ValueError(
+            "Every method failed at every n_points; first failure: "
+            f"{failures[0][0]} k={failures[0][1]}: {failures[0][2]}"
+        )
+    best_method = max(best_rate, key=best_rate.get)
     confusion = _fold_confusion(best_cv[best_method], data[best_method], y, classes)
     results = pd.DataFrame(rows, columns=RESULT_COLUMNS)
     info = {
@@ -332,6 +353,7 @@ def run_benchmark(
         "n_splits": int(results.fold.max() + 1),
         "repeats": int(repeats),
         "n_points": ks,
+        "failures": failures,
     }
     return BenchmarkResult(
         results, best_k, best_method, classes, confusion, protocol, info

@@ -57,7 +57,8 @@ def summarize(results, *, paper_k=PAPER_K):
         Indexed by method, in the order of first appearance, with columns
         ``best_k``, ``best_mean``, ``best_std``, ``ref_k``, ``ref_mean``,
         ``ref_std``, ``fit_s`` and ``predict_s`` (mean per fold at ``ref_k``).
-        The best k is the smallest k of the highest mean rate.
+        The best k is the smallest k of the highest mean rate; failed folds
+        (NaN rates) are left out of the means.
 
     Examples
     --------
@@ -74,7 +75,8 @@ def summarize(results, *, paper_k=PAPER_K):
     ref = reference_k(results["k"], paper_k)
     for method, df in results.groupby("method", sort=False):
         by_k = df.groupby("k")["rate"].agg(["mean", "std"])
-        best = int(by_k["mean"].idxmax())
+        failed = by_k["mean"].isna().all()  # failed at every k: report NaN
+        best = ref if failed else int(by_k["mean"].idxmax())
         at_ref = df[df["k"] == ref]
         rows[method] = {
             "best_k": best,
@@ -90,8 +92,14 @@ def summarize(results, *, paper_k=PAPER_K):
 
 
 def _pct(mean, std):
+    if np.isnan(mean):
+        return "failed"
     std = 0.0 if np.isnan(std) else std
     return f"{100 * mean:.1f} ± {100 * std:.1f}"
+
+
+def _seconds(value):
+    return "-" if np.isnan(value) else f"{value:.3f}"
 
 
 def markdown_table(summary, *, caption=None):
@@ -130,7 +138,7 @@ def markdown_table(summary, *, caption=None):
     for method, row in summary.iterrows():
         lines.append(
             f"| {method} | {int(row.best_k)} | {_pct(row.best_mean, row.best_std)} "
-            f"| {_pct(row.ref_mean, row.ref_std)} | {row.fit_s:.3f} "
-            f"| {row.predict_s:.3f} |"
+            f"| {_pct(row.ref_mean, row.ref_std)} | {_seconds(row.fit_s)} "
+            f"| {_seconds(row.predict_s)} |"
         )
     return "\n".join(lines)
