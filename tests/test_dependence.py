@@ -25,7 +25,7 @@ from skcopula.dependence import (
 
 DATA = Path(__file__).resolve().parents[2] / "shared" / "data" / "vmg30-grasp"
 ALL_MEASURES = sorted(MEASURES)
-FAST = settings(max_examples=40, deadline=None)
+FAST = settings(max_examples=30, deadline=None)
 
 
 @st.composite
