@@ -224,3 +224,14 @@ def test_n_jobs_same_as_serial_with_pyramid_and_marginals():
     a = CopulaTemplateClassifier(**params).fit(X, y).transform(X)
     b = CopulaTemplateClassifier(n_jobs=2, **params).fit(X, y).transform(X)
     np.testing.assert_allclose(a, b)
+
+
+def test_time_channel_templates_hold_trends():
+    """time_channel adds a last row of rank correlations with time."""
+    X, y = _dataset(n_per_class=2)
+    clf = CopulaTemplateClassifier(time_channel=True).fit(X, y)
+    assert clf.templates_.shape == (2, 4, 4)
+    trend = np.mean(
+        [spearmanr(X[i][:, 0], np.arange(len(X[i]))).statistic for i in (0, 1)]
+    )
+    assert clf.templates_[0, 3, 0] == pytest.approx(trend, abs=1e-12)

@@ -150,3 +150,16 @@ def test_features_tags():
     """The transformer takes 3-D input, not 2-D."""
     tags = DependenceFeatures().__sklearn_tags__()
     assert tags.input_tags.three_d_array and not tags.input_tags.two_d_array
+
+
+def test_features_time_channel_is_trend():
+    """With time_channel, rho[a,time] is the rank correlation of a with time."""
+    rng = np.random.default_rng(6)
+    X = _motions(rng, n=2, T=30, m=2)
+    t = DependenceFeatures(pyramid=(1, 2), time_channel=True)
+    F = t.fit_transform(X)
+    names = list(t.get_feature_names_out())
+    col = names.index("rho[ch1,time]@2.2")
+    expected = spearmanr(X[1, 15:, 1], np.arange(15)).statistic
+    assert F[1, col] == pytest.approx(expected, abs=1e-12)
+    assert F.shape == (2, 3 * 3)

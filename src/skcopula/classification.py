@@ -185,6 +185,11 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
     threshold_quantile : float in [0, 1], default=0.95
         With ``alpha="learned"``, the quantile of a class's leave-one-out
         training distances used as its threshold.
+    time_channel : bool, default=False
+        Whether every dependence matrix gets time (the frame index) as a
+        last channel: its last row is every channel's rank correlation with
+        time, the channel's trend in the segment. The templates are then
+        ``(m + 1) x (m + 1)``.
 
     Attributes
     ----------
@@ -192,7 +197,8 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
         Class labels, sorted.
     templates_ : ndarray of shape (n_classes, n_features_in_, n_features_in_)
         Template of the first dependence block: with the default pyramid and
-        measure, the paper's motion template of every class.
+        measure, the paper's motion template of every class (one more row
+        and column with ``time_channel``).
     blocks_ : list of tuple
         ``(kind, measure, level, segment)`` of every block, ``kind`` being
         ``"dependence"`` or ``"marginal"``.
@@ -283,6 +289,7 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
         "metric": [StrOptions(set(METRICS))],
         "shrinkage": [Interval(Real, 0, 1, closed="both"), None],
         "threshold_quantile": [Interval(Real, 0, 1, closed="both")],
+        "time_channel": ["boolean"],
     }
 
     def __init__(
@@ -301,6 +308,7 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
         metric="tnorm",
         shrinkage=None,
         threshold_quantile=0.95,
+        time_channel=False,
     ):
         self.measure = measure
         self.t = t
@@ -315,6 +323,7 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
         self.metric = metric
         self.shrinkage = shrinkage
         self.threshold_quantile = threshold_quantile
+        self.time_channel = time_channel
 
     # ------------------------------------------------------------------
     # configuration
@@ -373,7 +382,11 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
 
         def compute(part):
             return pyramid_blocks(
-                part, measures=measures, pyramid=pyramid, n_quantiles=n_quantiles
+                part,
+                measures=measures,
+                pyramid=pyramid,
+                n_quantiles=n_quantiles,
+                time_channel=self.time_channel,
             )
 
         n_jobs = self.n_jobs

@@ -150,7 +150,25 @@ def split_segments(motions, n_segments):
     ]
 
 
-def pyramid_blocks(motions, *, measures=("spearman",), pyramid=(1,), n_quantiles=None):
+def _with_time(segment):
+    """Append the frame index as a last channel to every motion of a segment."""
+    if isinstance(segment, np.ndarray):
+        n, T, _ = segment.shape
+        time = np.broadcast_to(np.arange(T, dtype=np.float64)[None, :, None], (n, T, 1))
+        return np.concatenate([segment, time], axis=2)
+    return [
+        np.column_stack([m, np.arange(m.shape[0], dtype=np.float64)]) for m in segment
+    ]
+
+
+def pyramid_blocks(
+    motions,
+    *,
+    measures=("spearman",),
+    pyramid=(1,),
+    n_quantiles=None,
+    time_channel=False,
+):
     """Dependence matrices and marginal quantiles of every pyramid segment.
 
     Parameters
@@ -164,12 +182,18 @@ def pyramid_blocks(motions, *, measures=("spearman",), pyramid=(1,), n_quantiles
     n_quantiles : int or None, default=None
         Number of marginal quantiles per channel and segment; None computes
         no marginals.
+    time_channel : bool, default=False
+        Whether the dependence matrices get a last channel, time (the frame
+        index), so that they also hold every channel's rank correlation with
+        time in the segment: its trend, rising (+1) or falling (-1). Rank
+        measures see the same time channel whatever the length or speed.
 
     Returns
     -------
     blocks : list of tuple
         ``(kind, measure, level, segment, values)`` with ``kind`` either
-        ``"dependence"`` (values of shape ``(n_motions, m, m)``) or
+        ``"dependence"`` (values of shape ``(n_motions, m, m)``, or ``m + 1``
+        with ``time_channel``) or
         ``"marginal"`` (``measure`` None, values ``(n_motions, m,
         n_quantiles)``); ``segment`` counts from 1.
 
@@ -186,8 +210,9 @@ def pyramid_blocks(motions, *, measures=("spearman",), pyramid=(1,), n_quantiles
     for level in pyramid:
         segments = [motions] if level == 1 else split_segments(motions, level)
         for s, segment in enumerate(segments, start=1):
+            timed = _with_time(segment) if time_channel else segment
             for measure in measures:
-                values = dependence.dependence_matrix(segment, measure=measure)
+                values = dependence.dependence_matrix(timed, measure=measure)
                 blocks.append(("dependence", measure, level, s, values))
             if n_quantiles is not None:
                 values = marginal_quantiles(segment, n_quantiles)
@@ -215,6 +240,10 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         Whether to append per-channel marginal quantiles of every segment.
     n_quantiles : int, default=5
         Number of quantiles per channel, at probabilities ``(k + 1/2) / q``.
+    time_channel : bool, default=False
+        Whether to add time as a last channel of the dependence matrices,
+        giving every channel's rank correlation with time in every segment
+        (named ``rho[a,time]@L.s``).
 
     Attributes
     ----------
@@ -254,15 +283,23 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         "pyramid": [tuple, list],
         "marginals": [StrOptions({"quantiles"}), None],
         "n_quantiles": [Interval(Integral, 1, None, closed="left")],
+        "time_channel": ["boolean"],
     }
 
     def __init__(
-        self, measure="spearman", *, pyramid=(1,), marginals=None, n_quantiles=5
+        self,
+        measure="spearman",
+        *,
+        pyramid=(1,),
+        marginals=None,
+        n_quantiles=5,
+        time_channel=False,
     ):
         self.measure = measure
         self.pyramid = pyramid
         self.marginals = marginals
         self.n_quantiles = n_quantiles
+        self.time_channel = time_channel
 
     def _settings(self):
         return (
@@ -290,7 +327,8 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         motions = validate_motions(self, X, reset=True)
         split_segments(motions, max(pyramid))  # fail early on short motions
         m = self.n_features_in_
-        per_segment = len(measures) * m * (m - 1) // 2
+        md = m + 1 if self.time_channel else m
+        per_segment = len(measures) * md * (md - 1) // 2
         if n_quantiles is not None:
             per_segment += m * n_quantiles
         self.n_features_out_ = per_segment * sum(pyramid)
@@ -311,10 +349,15 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         check_is_fitted(self)
         measures, pyramid, n_quantiles = self._settings()
         motions = validate_motions(self, X, reset=False)
-        iu = np.triu_indices(self.n_features_in_, k=1)
+        md = self.n_features_in_ + (1 if self.time_channel else 0)
+        iu = np.triu_indices(md, k=1)
         columns = []
         for kind, _, _, _, values in pyramid_blocks(
-            motions, measures=measures, pyramid=pyramid, n_quantiles=n_quantiles
+            motions,
+            measures=measures,
+            pyramid=pyramid,
+            n_quantiles=n_quantiles,
+            time_channel=self.time_channel,
         ):
             if kind == "dependence":
                 columns.append(values[:, iu[0], iu[1]])
@@ -347,7 +390,8 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
                     f"input_features has {len(channels)} names, but the transformer "
                     f"was fitted with {self.n_features_in_} channels."
                 )
-        iu = np.triu_indices(self.n_features_in_, k=1)
+        dep_channels = channels + (["time"] if self.time_channel else [])
+        iu = np.triu_indices(len(dep_channels), k=1)
         names = []
         marginal = []
         if n_quantiles is not None:
@@ -358,7 +402,7 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
                 for measure in measures:
                     symbol = _SYMBOLS.get(measure, measure)
                     names.extend(
-                        f"{symbol}[{channels[a]},{channels[b]}]{tag}"
+                        f"{symbol}[{dep_channels[a]},{dep_channels[b]}]{tag}"
                         for a, b in zip(*iu, strict=True)
                     )
                 if n_quantiles is not None:

@@ -85,8 +85,8 @@ class StreamingRecognizer:
     -----
     Supported: every fitted :class:`~skcopula.CopulaTemplateClassifier`,
     alone or as the last step of a pipeline. Incremental updates need a
-    classifier with ``measure="spearman"``, ``pyramid=(1,)`` and
-    ``marginals=None`` used directly; other configurations recompute the
+    classifier with ``measure="spearman"``, ``pyramid=(1,)``,
+    ``marginals=None`` and ``time_channel=False`` used directly; other configurations recompute the
     window at each decision, so choose a larger ``hop`` for them (the cost
     per decision is then one batch prediction of a ``window``-frame motion).
     A pipeline that re-samples to ``n_points`` recognises the re-sampled
@@ -161,6 +161,7 @@ class StreamingRecognizer:
             not isinstance(self.classifier, Pipeline)
             and len(final.blocks_) == 1
             and final.blocks_[0][:2] == ("dependence", "spearman")
+            and not final.time_channel
         )
         self.mode_ = "incremental" if (simple and self.incremental) else "recompute"
         m = final.n_features_in_
