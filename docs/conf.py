@@ -85,38 +85,8 @@ numpydoc_xref_aliases = {
     "Bunch": "sklearn.utils.Bunch",
     "RandomState": "numpy.random.RandomState",
 }
-numpydoc_xref_ignore = {
-    "of",
-    "or",
-    "and",
-    "shape",
-    "default",
-    "optional",
-    "like",
-    "array-like",
-    "instance",
-    "None",
-    "int",
-    "float",
-    "bool",
-    "str",
-    "list",
-    "tuple",
-    "dict",
-    "sequence",
-    "object",
-    "callable",
-    "collection",
-    "motions",
-    "same",
-    "as",
-    "length",
-    "type",
-    "any",
-    "keyword-only",
-    "n",
-    "m",
-}
+# Only the aliases above become links; other words of a type stay text.
+numpydoc_xref_ignore = "all"
 
 # -- MyST (the Markdown pages of results and benchmarks) --------------------
 myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence", "deflist"]
@@ -132,7 +102,7 @@ sphinx_gallery_conf = {
     "reference_url": {"skcopula": None},
     "download_all_examples": False,
     "remove_config_comments": True,
-    "within_subsection_order": "FileNameSortKey",
+    "within_subsection_order": "ExampleTitleSortKey",
     "matplotlib_animations": False,
     "image_scrapers": ("matplotlib",),
     "show_memory": False,

@@ -178,3 +178,18 @@ def test_optional_pages_exist_when_listed():
                 if not any(target.with_suffix(s).is_file() for s in (".rst", ".md")):
                     missing.append(f"{page.relative_to(DOCS)}: {entry}")
     assert not missing, missing
+
+
+def _code_blocks(page):
+    text = (DOCS / page).read_text(encoding="utf-8")
+    blocks = re.findall(r"\.\. code-block:: python\n\n((?:    .*\n|\n)+)", text)
+    return ["\n".join(line[4:] for line in b.splitlines()) for b in blocks]
+
+
+def test_getting_started_example_runs(capsys):
+    """The first example of the getting-started page runs and prints a rate."""
+    example = _code_blocks("getting_started.rst")[0]
+    exec(compile(example, "getting_started.rst", "exec"), {})
+    printed = capsys.readouterr().out
+    rate = float(re.search(r"recognition rate ([\d.]+)%", printed).group(1))
+    assert 50 < rate <= 100  # chance is 1 in 13
