@@ -195,3 +195,19 @@ def test_parse_n_points_rejects_bad_syntax(text):
     """Anything but ints >= 2 in lists or ranges is refused."""
     with pytest.raises(ValueError, match="invalid n-points"):
         parse_n_points(text)
+
+
+def test_cli_benchmark_dask_backend(capsys):
+    """--backend dask without a scheduler runs on an in-process cluster, same table."""
+    pytest.importorskip("dask.distributed")
+    argv = [*TINY, "--methods", "EC", "--n-points", "5", "--quiet"]
+    assert main(argv) == 0
+    expected = capsys.readouterr().out
+    assert main([*argv, "--backend", "dask", "--n-jobs", "-1"]) == 0
+    got = capsys.readouterr().out
+
+    def rates(text):  # method, best k and both rates; not the times
+        row = next(line for line in text.splitlines() if line.startswith("| EC"))
+        return row.split("|")[1:5]
+
+    assert rates(got) == rates(expected)

@@ -353,9 +353,12 @@ def _write_outputs(out, result, table, X, y, bunch, subjects, quiet):
         "info": {**result.info, "protocol": result.protocol},
         "best_k": result.best_k,
         "best_method": result.best_method,
-        "results": result.results.to_dict(orient="records"),
+        # through pandas' JSON writer: NaN (failed folds) becomes null
+        "results": json.loads(result.results.to_json(orient="records")),
     }
-    (out / "results.json").write_text(json.dumps(records, indent=1, default=str))
+    (out / "results.json").write_text(
+        json.dumps(records, indent=1, default=str, allow_nan=False)
+    )
     (out / "table.md").write_text(table + "\n")
     written = ["results.csv", "results.json", "table.md"]
     try:
