@@ -342,7 +342,7 @@ def test_dependence_matrix_unequal_lengths_equal_per_motion(measure):
     np.testing.assert_array_equal(dependence_matrix(frames, measure=measure), out)
 
 
-@pytest.mark.parametrize("measure", ["spearman", "kendall", "gini"])
+@pytest.mark.parametrize("measure", ALL_MEASURES)
 def test_dependence_matrix_chunks_give_the_same_result(measure, monkeypatch):
     """Cutting a batch into chunks of motions to bound memory changes nothing."""
     rng = np.random.default_rng(3)
@@ -444,3 +444,13 @@ def test_spearman_matrix_equals_scipy_at_any_scale(scale):
     np.testing.assert_allclose(
         spearman_matrix(motion), spearmanr(motion).statistic, atol=1e-12
     )
+
+
+def test_blomqvist_matrix_adjacent_middle_values():
+    """Two adjacent floats in the middle: no frame falls on the median."""
+    a = 1.0
+    b = np.nextafter(a, 2.0)
+    motion = np.array([[0.0, 0.0], [a, 3.0], [b, 1.0], [3.0, 2.0]])
+    assert np.median(motion[:, 0]) in (a, b)  # the float median hits a frame
+    # Every frame is off both medians: two concordant, two discordant.
+    assert blomqvist_matrix(motion)[0, 1] == 0.0

@@ -27,9 +27,10 @@ meant for tests and benchmarks, not for use.
 
 References
 ----------
-.. [1] R. B. Nelsen, *An Introduction to Copulas*, 2nd ed., Springer, 2006.
-.. [2] N. Blomqvist, "On a measure of dependence between two random
-   variables", *Ann. Math. Statist.* 21(4), 593-600, 1950.
+R. B. Nelsen, *An Introduction to Copulas*, 2nd ed., Springer, 2006.
+
+N. Blomqvist, "On a measure of dependence between two random variables",
+*Ann. Math. Statist.* 21(4), 593-600, 1950.
 """
 
 import numpy as np
@@ -337,10 +338,9 @@ def _gini_batch(batch):
         a, b = ranks[:, first], ranks[:, second]
         # With centred ranks, |R + S - T - 1| = |a + b| and |R - S| = |a - b|.
         total = (np.abs(a + b) - np.abs(a - b)).sum(axis=-1)
-        sub = out[part]
-        sub[:, first, second] = total / norm
-        sub[:, second, first] = sub[:, first, second]
-        out[part] = sub
+        view = out[part]
+        view[:, first, second] = total / norm
+        view[:, second, first] = view[:, first, second]
     np.clip(out, -1.0, 1.0, out=out)
     diag = np.arange(m)
     out[:, diag, diag] = 1.0
@@ -399,16 +399,23 @@ def gini_matrix(X):
 
 
 def _blomqvist_batch(batch):
-    median = np.median(batch, axis=1, keepdims=True)
-    side = np.sign(batch - median).transpose(0, 2, 1)
-    gram = np.matmul(side, side.transpose(0, 2, 1))
-    off = np.abs(side)
-    counted = np.matmul(off, off.transpose(0, 2, 1))
+    n, n_frames, m = batch.shape
+    gram = np.empty((n, m, m))
+    counted = np.empty((n, m, m))
+    for part in _chunks(n, 8 * 3 * n_frames * m):
+        # The side of the median from mid-ranks, which are strictly increasing
+        # in the values and whose median (a multiple of 1/4) is exact, so no
+        # rounding of the mean of the two middle values can move a frame.
+        ranks = _centred_midranks(batch[part])
+        side = np.sign(ranks - np.median(ranks, axis=-1, keepdims=True))
+        np.matmul(side, side.transpose(0, 2, 1), out=gram[part])
+        off = np.abs(side)
+        np.matmul(off, off.transpose(0, 2, 1), out=counted[part])
     empty = counted == 0
     out = gram / np.where(empty, 1.0, counted)
     out[empty] = 0.0
     np.clip(out, -1.0, 1.0, out=out)
-    diag = np.arange(out.shape[1])
+    diag = np.arange(m)
     out[:, diag, diag] = 1.0
     return out
 
