@@ -34,7 +34,9 @@ def tie_free_motions(draw, max_frames=24, max_channels=4):
     n_frames = draw(st.integers(2, max_frames))
     n_chan = draw(st.integers(2, max_channels))
     columns = [draw(st.permutations(range(n_frames))) for _ in range(n_chan)]
-    return np.array(columns, dtype=np.float64).T * 0.5 - 3.0
+    # Integers (packed-key sort) or fractions (argsort): both sorting paths.
+    scale = draw(st.sampled_from([1.0, 0.5, 1e-3]))
+    return np.array(columns, dtype=np.float64).T * scale - 3.0
 
 
 @st.composite
