@@ -135,11 +135,34 @@ _OPTIONAL = re.compile(r"^(?P<indent>[ \t]*)\.\. optional:: (?P<names>.+)$", re.
 
 
 def _existing(docname, names):
+    """The documents among ``names`` that exist, in order, each once.
+
+    A name is relative to the page (or to the docs root with a leading
+    ``/``) and may be a glob such as ``benchmarks/*``.
+    """
     base = (DOCS / docname).parent
+    seen = set()
     for name in names:
-        path = (base / name) if not name.startswith("/") else DOCS / name[1:]
-        if any(path.with_suffix(s).is_file() for s in (".rst", ".md")):
-            yield name
+        root = DOCS if name.startswith("/") else base
+        pattern = name.lstrip("/")
+        if any(c in pattern for c in "*?["):
+            found = sorted(
+                p.with_suffix("")
+                for s in (".rst", ".md")
+                for p in root.glob(pattern + s)
+            )
+        else:
+            path = root / pattern
+            found = (
+                [path]
+                if any(path.with_suffix(s).is_file() for s in (".rst", ".md"))
+                else []
+            )
+        for path in found:
+            entry = ("/" if name.startswith("/") else "") + str(path.relative_to(root))
+            if path not in seen:
+                seen.add(path)
+                yield entry
 
 
 def _optional_pages(app, docname, source):
