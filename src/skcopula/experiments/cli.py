@@ -31,6 +31,7 @@ leaves one subject out at a time, over all subjects.
 import argparse
 import json
 import sys
+import warnings
 from contextlib import contextmanager, nullcontext
 from pathlib import Path
 
@@ -235,7 +236,11 @@ def build_parser():
         default="*",
         help="folder of text files: glob of the trial files (default: *)",
     )
-    bench.add_argument("--quiet", action="store_true", help="no progress bar")
+    bench.add_argument(
+        "--quiet",
+        action="store_true",
+        help="no progress bar, no warnings of degenerate models",
+    )
     bench.add_argument(
         "--backend",
         choices=("loky", "dask"),
@@ -336,6 +341,17 @@ def _select_subject(bunch, args, parser):
     return [X[i] for i in keep], y[keep], groups[keep], f"subject {subject}"
 
 
+def _silence_model_warnings():
+    """Ignore the warnings of degenerate or unconverged models (``--quiet``)."""
+    from sklearn.exceptions import ConvergenceWarning
+
+    from ..exceptions import SkcopulaWarning
+
+    warnings.simplefilter("ignore", SkcopulaWarning)
+    warnings.simplefilter("ignore", ConvergenceWarning)
+    warnings.filterwarnings("ignore", module="hmmlearn")
+
+
 @contextmanager
 def _dask_backend(address):
     import joblib
@@ -423,7 +439,10 @@ def _benchmark(args, parser):
             )
     context = _dask_backend(args.scheduler) if args.backend == "dask" else nullcontext()
     try:
-        with context:
+        with context, warnings.catch_warnings():
+            if args.quiet:
+                # scikit-learn passes these filters on to its joblib workers
+                _silence_model_warnings()
             result = run_benchmark(
                 X,
                 y,
