@@ -359,12 +359,15 @@ def gini_matrix(X):
                    \sum_{k=1}^{T} \left( |R_k + S_k - T - 1| - |R_k - S_k| \right).
 
     Ties get mid-ranks. Without ties :math:`\gamma_n` reaches 1 and -1 exactly
-    for comonotone and countermonotone channels; with ties mid-ranks shrink
-    it towards 0 (it stays in [-1, 1], since :math:`|a + b| - |a - b| =
-    2 \operatorname{sign}(ab) \min(|a|, |b|)` for the centred ranks), so two
-    identical channels with ties have a gamma below 1. The diagonal is 1 by
-    convention (a channel is comonotone with itself) and a constant channel,
-    whose centred mid-ranks are all 0, has zero gamma with every other channel.
+    for comonotone and countermonotone channels. With ties it stays in
+    [-1, 1]: for the centred ranks :math:`a_k, b_k`, :math:`|a + b| - |a - b|
+    = 2 \operatorname{sign}(ab) \min(|a|, |b|)`, and averaging ranks over a
+    tie group only lowers :math:`\sum_k |a_k|`; mid-ranks shrink it towards
+    0, so two identical channels with ties have a gamma below 1. The diagonal
+    is 1 by convention (a channel is comonotone with itself), and a constant
+    channel, whose centred mid-ranks are all 0, has zero gamma with every
+    other channel. Repeating every frame r times leaves gamma unchanged when
+    T is even (the normaliser is then exactly :math:`T^2 / 2`).
 
     Parameters
     ----------
