@@ -193,3 +193,24 @@ def test_getting_started_example_runs(capsys):
     printed = capsys.readouterr().out
     rate = float(re.search(r"recognition rate ([\d.]+)%", printed).group(1))
     assert 50 < rate <= 100  # chance is 1 in 13
+
+
+@pytest.mark.parametrize(
+    "page",
+    sorted(
+        str(p.relative_to(DOCS))
+        for p in DOCS.glob("**/*.rst")
+        if ">>> " in p.read_text(encoding="utf-8")
+        and not p.relative_to(DOCS).parts[0].startswith(("_", "auto_", "gen_"))
+    ),
+)
+def test_docs_page_doctests(page):
+    """The interactive examples of the documentation pages give their output."""
+    import doctest
+
+    result = doctest.testfile(
+        str(DOCS / page),
+        module_relative=False,
+        optionflags=doctest.NORMALIZE_WHITESPACE | doctest.ELLIPSIS,
+    )
+    assert result.failed == 0
