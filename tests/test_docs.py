@@ -4,6 +4,7 @@ import importlib
 import inspect
 import pkgutil
 import re
+import textwrap
 from pathlib import Path
 
 import pytest
@@ -182,8 +183,8 @@ def test_optional_pages_exist_when_listed():
 
 def _code_blocks(page):
     text = (DOCS / page).read_text(encoding="utf-8")
-    blocks = re.findall(r"\.\. code-block:: python\n\n((?:    .*\n|\n)+)", text)
-    return ["\n".join(line[4:] for line in b.splitlines()) for b in blocks]
+    blocks = re.findall(r"\.\. code-block:: python\n\n((?:[ \t]+.*\n|\n)+)", text)
+    return [textwrap.dedent(b) for b in blocks]
 
 
 def test_getting_started_example_runs(capsys):
@@ -214,3 +215,18 @@ def test_docs_page_doctests(page):
         optionflags=doctest.NORMALIZE_WHITESPACE | doctest.ELLIPSIS,
     )
     assert result.failed == 0
+
+
+@pytest.mark.parametrize(
+    "page",
+    sorted(
+        str(p.relative_to(DOCS))
+        for p in DOCS.glob("**/*.rst")
+        if ".. code-block:: python" in p.read_text(encoding="utf-8")
+        and not p.relative_to(DOCS).parts[0].startswith(("_", "auto_", "gen_"))
+    ),
+)
+def test_docs_page_code_compiles(page):
+    """Every Python example of the documentation pages is valid Python."""
+    for k, block in enumerate(_code_blocks(page)):
+        compile(block, f"{page}, block {k + 1}", "exec")
