@@ -1,4 +1,10 @@
-"""Data loading for the peer benchmarks (real recordings and the generator)."""
+"""Data of the peer benchmarks: the generator and the real recordings.
+
+VMG30: the 23 glove sensors (columns 2-24 of every trial file; the two
+quaternions are left out). NATOPS: the UEA train and test files pooled (the
+benchmark makes its own splits). The package readers are used when they are
+importable, a minimal parser otherwise.
+"""
 
 from pathlib import Path
 
@@ -39,8 +45,7 @@ def load(name):
     if name == "synthetic":
         from skcopula.datasets import make_hand_motions
 
-        out = make_hand_motions(random_state=0)
-        X, y = out[0], out[1]
+        X, y = make_hand_motions("both", n_subjects=1, random_state=0, return_X_y=True)
         return list(X), np.asarray(y)
     if name == "vmg30":
         folder = DATA / "vmg30-grasp"
@@ -49,8 +54,10 @@ def load(name):
         try:
             from skcopula.datasets import read_trials
 
-            X, y = read_trials(folder)[:2]
-        except (ImportError, TypeError, ValueError):
+            X, y = read_trials(
+                folder, pattern="*.txt", usecols=slice(2, 25), return_X_y=True
+            )
+        except ImportError:
             X, y = _parse_trials(folder)
         return list(X), np.asarray(y)
     if name == "natops":
@@ -63,8 +70,8 @@ def load(name):
             try:
                 from skcopula.datasets import read_ts
 
-                X, y = read_ts(path)[:2]
-            except (ImportError, TypeError, ValueError):
+                X, y = read_ts(path, return_X_y=True)
+            except ImportError:
                 X, y = _parse_ts(path)
             Xs.extend(list(X))
             ys.extend(list(y))

@@ -146,26 +146,29 @@ def test_learned_alpha_rejects_unseen_class():
 
 
 def test_learned_alpha_leave_one_out_rule():
-    """Learned thresholds are the quantile of leave-one-out template distances."""
-    X, y = _dataset(n_per_class=4)
+    """Learned thresholds are quantiles of leave-one-out template distances."""
+    X, y = _dataset(n_per_class=5)
+    X, y = X[:9], y[:9]  # class 0 has five motions, class 1 four
     clf = CopulaTemplateClassifier(alpha="learned", threshold_quantile=0.5).fit(X, y)
     S = np.array([_rho(m) for m in X])
+    loo = {}
     for k in (0, 1):
         idx = np.flatnonzero(y == k)
-        loo = [np.linalg.norm(S[i] - S[idx[idx != i]].mean(0)) for i in idx]
-        assert clf.thresholds_[k] == pytest.approx(np.quantile(loo, 0.5))
+        loo[k] = [np.linalg.norm(S[i] - S[idx[idx != i]].mean(0)) for i in idx]
+    assert clf.thresholds_[0] == pytest.approx(np.quantile(loo[0], 0.5))
+    pooled = np.quantile(loo[0] + loo[1], 0.5)
+    assert clf.thresholds_[1] == pytest.approx(pooled)
 
 
 def test_learned_alpha_single_motion_fallback():
-    """With one motion per class the threshold is half the nearest-template distance."""
+    """With one motion per class the threshold is the nearest-template distance."""
     X, y = _dataset(n_per_class=1, labels=(0, 1))
-    X.append(X[0] + 1.0)
+    X.append(np.random.default_rng(0).normal(size=(80, 3)))
     y = np.append(y, 2)
-    X[2] = np.random.default_rng(0).normal(size=(80, 3))
     clf = CopulaTemplateClassifier(alpha="learned").fit(X, y)
     between = tnorm_distances(clf.templates_, clf.templates_)
     np.fill_diagonal(between, np.inf)
-    np.testing.assert_allclose(clf.thresholds_, 0.5 * between.min(axis=1))
+    np.testing.assert_allclose(clf.thresholds_, between.min(axis=1))
 
 
 def test_numeric_alpha_with_extensions_raises():

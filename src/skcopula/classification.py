@@ -28,6 +28,7 @@ from .riemann import log_euclidean_mean, riemann_mean, shrink
 __all__ = ["CopulaTemplateClassifier", "class_templates", "weighted_templates"]
 
 _DEFAULT_SPD_SHRINKAGE = 0.1
+_MIN_OWN_LOO = 5  # training motions a class needs for a threshold of its own
 
 
 def weighted_templates(matrices, y_encoded, n_classes, sample_weight=None):
@@ -243,12 +244,15 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
     (``distance_scales_``) are the mean distances of the training motions to
     all templates, so both terms are of order one.
 
-    Learned thresholds (``alpha="learned"``). For a class with at least two
-    training motions of positive weight, each of them is compared with the
-    template built without it (leave-one-out); the threshold is the
-    ``threshold_quantile`` of these distances. A class with a single
-    training motion gets half the distance from its template to the nearest
-    other template (the point where the two templates' regions meet).
+    Learned thresholds (``alpha="learned"``). Every training motion of a
+    class with at least two motions (of positive weight) is compared with
+    its class template built without it (leave-one-out). A class with at
+    least five motions gets the ``threshold_quantile`` of its own
+    leave-one-out distances; the other classes get that quantile of the
+    distances of all classes pooled (a few distances per class estimate a
+    tail badly). When no class has two training motions (one motion per
+    class, the paper's 1/10 protocol on 10 repetitions), the threshold of
+    a template is its distance to the nearest other template.
 
     References
     ----------
@@ -462,28 +466,38 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
 
     def _learned_thresholds(self, values, y_encoded, weights):
         n_classes = len(self.classes_)
-        between = self._combine(
-            *self._raw_parts(self.block_templates_, self.block_templates_)
-        )
-        np.fill_diagonal(between, np.inf)
-        thresholds = np.empty(n_classes)
+        loo = {}
         for k in range(n_classes):
             idx = np.flatnonzero((y_encoded == k) & (weights > 0))
             if len(idx) < 2:
-                thresholds[k] = 0.5 * between[k].min()
                 continue
-            loo = []
+            dists = []
             for i in idx:
                 rest = idx[idx != i]
-                sub_y = np.zeros(len(rest), dtype=np.intp)
                 templates = self._templates_of(
-                    [v[rest] for v in values], sub_y, 1, weights[rest]
+                    [v[rest] for v in values],
+                    np.zeros(len(rest), dtype=np.intp),
+                    1,
+                    weights[rest],
                 )
                 d = self._combine(
                     *self._raw_parts([v[i : i + 1] for v in values], templates)
                 )
-                loo.append(d[0, 0])
-            thresholds[k] = np.quantile(loo, self.threshold_quantile)
+                dists.append(d[0, 0])
+            loo[k] = np.asarray(dists)
+        if not loo:
+            between = self._combine(
+                *self._raw_parts(self.block_templates_, self.block_templates_)
+            )
+            np.fill_diagonal(between, np.inf)
+            return between.min(axis=1)
+        pooled = np.quantile(
+            np.concatenate(list(loo.values())), self.threshold_quantile
+        )
+        thresholds = np.full(n_classes, pooled)
+        for k, dists in loo.items():
+            if len(dists) >= _MIN_OWN_LOO:
+                thresholds[k] = np.quantile(dists, self.threshold_quantile)
         return thresholds
 
     def _resolve_unknown_label(self):
