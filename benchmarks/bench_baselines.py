@@ -14,9 +14,9 @@ of the paper's 1/10 protocol (one motion per class trains, nine test) after
 
 Part 2 measures recognition rates at the paper's 1/10 protocol
 (:class:`~skcopula.model_selection.InvertedStratifiedKFold`, ten parts per
-class, one trains, each in turn) on the real recordings in
-``../shared/data`` when they are present: the VMG30 glove grasps and UEA
-NATOPS (train and test files pooled).
+class, one trains, each in turn) on the same synthetic data and on the real
+recordings in ``../shared/data`` when they are present: the VMG30 glove
+grasps and UEA NATOPS (train and test files pooled).
 """
 
 import argparse
@@ -127,7 +127,12 @@ def _natops():
 
 
 def bench_recognition(n_points_list=(15, 30), n_folds=10):
-    datasets = {"VMG30 grasps": _vmg30(), "NATOPS": _natops()}
+    synthetic = make_hand_motions("both", n_subjects=1, random_state=0, return_X_y=True)
+    datasets = {
+        "synthetic (make_hand_motions, 1 subject)": synthetic,
+        "VMG30 grasps": _vmg30(),
+        "NATOPS": _natops(),
+    }
     for name, data in datasets.items():
         if data is None:
             print(f"{name}: not present under {DATA}, skipped")

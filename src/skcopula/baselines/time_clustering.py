@@ -69,8 +69,8 @@ def model_trajectory(model, times):
     beta = fuzzy_memberships(
         (times[:, None] - model.time_centres[None, :]) ** 2, model.fuzziness
     )
-    local = times[:, None, None] * model.slopes + model.intercepts  # (n, c, m)
-    return np.einsum("nc,ncm->nm", beta, local)
+    # sum_i beta_i (A_i t + d_i) = (beta t) A + beta d
+    return (beta * times[:, None]) @ model.slopes + beta @ model.intercepts
 
 
 def _time_segment_centres(Z, times, n_clusters):
