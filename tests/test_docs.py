@@ -8,9 +8,13 @@ import textwrap
 from pathlib import Path
 
 import pytest
-from numpydoc.docscrape import ClassDoc, FunctionDoc
 
 import skcopula
+
+numpydoc_docscrape = pytest.importorskip(
+    "numpydoc.docscrape", reason="the docstring checks parse with numpydoc (docs extra)"
+)
+ClassDoc, FunctionDoc = numpydoc_docscrape.ClassDoc, numpydoc_docscrape.FunctionDoc
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 API_PAGE = DOCS / "api.rst"
