@@ -4,6 +4,7 @@ Run from the repository root::
 
     python benchmarks/bench_baselines.py            # speed + real data
     python benchmarks/bench_baselines.py --quick    # fewer folds on real data
+    python benchmarks/bench_baselines.py --sweep    # other configurations
 
 Part 1 times ``fit`` and ``predict`` of every method, side by side in one run,
 on paper-sized synthetic data (23 classes x 10 motions of about 300 frames x
@@ -171,11 +172,68 @@ def bench_recognition(n_points_list=(15, 30), n_folds=10):
             print(f"{method:<16}" + "".join(f"{c:>22}" for c in cells))
 
 
+def sweep_configurations():
+    """Alternative configurations: 3 folds, n_points=20, real and synthetic."""
+    configurations = {
+        "TC default": TimeClusteringClassifier(),
+        "TC clustering=gk": TimeClusteringClassifier(clustering="gk"),
+        "TC n_clusters=3": TimeClusteringClassifier(3),
+        "TC n_clusters=8": TimeClusteringClassifier(8),
+        "TC time_weight=0.1": TimeClusteringClassifier(time_weight=0.1),
+        "GMM default": GMMSequenceClassifier(random_state=0),
+        "GMM init=kmeans": GMMSequenceClassifier(init_params="kmeans", random_state=0),
+        "GMM diag": GMMSequenceClassifier(covariance_type="diag", random_state=0),
+        "GMM n_components=1": GMMSequenceClassifier(1, random_state=0),
+        "GMM bic": GMMSequenceClassifier("bic", random_state=0),
+        "GMM reg_covar=0.01": GMMSequenceClassifier(reg_covar=0.01, random_state=0),
+        "GMM reg_covar=0.1": GMMSequenceClassifier(reg_covar=0.1, random_state=0),
+        "HMM default": HMMSequenceClassifier(random_state=0),
+        "HMM covars_prior=0.01": HMMSequenceClassifier(
+            covars_prior=0.01, random_state=0
+        ),
+        "HMM covars_prior=0.1": HMMSequenceClassifier(covars_prior=0.1, random_state=0),
+        "HMM covars_prior=3": HMMSequenceClassifier(covars_prior=3.0, random_state=0),
+        "HMM n_states=2": HMMSequenceClassifier(2, random_state=0),
+        "HMM n_states=8": HMMSequenceClassifier(8, random_state=0),
+        "HMM ergodic": HMMSequenceClassifier(topology="ergodic", random_state=0),
+    }
+    synthetic = make_hand_motions("both", n_subjects=2, random_state=1, return_X_y=True)
+    datasets = {"VMG30": _vmg30(), "NATOPS": _natops(), "synth-2subj": synthetic}
+    prepared = {}
+    for name, data in datasets.items():
+        if data is None:
+            print(f"{name}: not present under {DATA}, skipped")
+            continue
+        X, y = list(data[0]), np.asarray(data[1])
+        Xk = LowPassResampler(n_points=20).fit_transform(X)
+        splits = list(InvertedStratifiedKFold(n_splits=10).split(Xk, y))[:3]
+        prepared[name] = (Xk, y, splits)
+    print("\nconfigurations, 1/10 protocol, 3 folds, n_points=20: recognition rate")
+    print(f"{'configuration':<24}" + "".join(f"{name:>12}" for name in prepared))
+    for label, est in configurations.items():
+        cells = []
+        for Xk, y, splits in prepared.values():
+            rates = []
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", DegenerateModelWarning)
+                for train, test in splits:
+                    pred = est.fit(Xk[train], y[train]).predict(Xk[test])
+                    rates.append(np.mean(pred == y[test]))
+            cells.append(f"{100 * np.mean(rates):11.1f}%")
+        print(f"{label:<24}" + "".join(cells))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="3 folds on real data")
     parser.add_argument("--no-speed", action="store_true", help="skip part 1")
+    parser.add_argument(
+        "--sweep", action="store_true", help="only the configuration sweep"
+    )
     args = parser.parse_args()
+    if args.sweep:
+        sweep_configurations()
+        return
     if not args.no_speed:
         bench_speed()
     bench_recognition(n_folds=3 if args.quick else 10)
