@@ -11,11 +11,6 @@ import pytest
 
 import skcopula
 
-numpydoc_docscrape = pytest.importorskip(
-    "numpydoc.docscrape", reason="the docstring checks parse with numpydoc (docs extra)"
-)
-ClassDoc, FunctionDoc = numpydoc_docscrape.ClassDoc, numpydoc_docscrape.FunctionDoc
-
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 API_PAGE = DOCS / "api.rst"
 
@@ -65,9 +60,12 @@ def _documented_objects():
 
 
 def _doc(obj):
+    docscrape = pytest.importorskip(
+        "numpydoc.docscrape", reason="docstrings are parsed with numpydoc (docs extra)"
+    )
     if inspect.isclass(obj):
-        return ClassDoc(obj, config={"show_class_members": False})
-    return FunctionDoc(obj)
+        return docscrape.ClassDoc(obj, config={"show_class_members": False})
+    return docscrape.FunctionDoc(obj)
 
 
 def test_public_modules_found():
