@@ -27,6 +27,15 @@ class TimeClusterModel(NamedTuple):
         The exponent used for the memberships of time.
     n_iter : int
         Number of clustering updates run.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.baselines import TimeClusteringClassifier
+    >>> t = np.linspace(0, 1, 10)[:, None]
+    >>> clf = TimeClusteringClassifier(n_clusters=2).fit([t, -t], [0, 1])
+    >>> clf.class_models_[0].time_centres.shape
+    (2,)
     """
 
     time_centres: np.ndarray
