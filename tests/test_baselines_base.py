@@ -297,9 +297,18 @@ def test_baseline_degenerate_warning_reaches_parent_with_n_jobs():
     """A DegenerateModelWarning raised in a worker is re-emitted in fit."""
     X, y = make_class_motions(n_frames=(6, 8))
     clf = TimeClusteringClassifier(n_clusters=10, n_jobs=2)
-    with pytest.warns(DegenerateModelWarning, match="n_clusters=10"):
+    with pytest.warns(DegenerateModelWarning, match=r"^class [012]: n_clusters=10"):
         clf.fit(X[::4], y[::4])
     assert np.isfinite(clf.decision_function(X)).all()
+
+
+def test_baseline_n_jobs_gives_the_sequential_result():
+    """Fitting and scoring in two processes equals the sequential result."""
+    X, y = make_class_motions()
+    clf = GMMSequenceClassifier(n_components=2, random_state=0)
+    sequential = clone(clf).fit(X, y).decision_function(X)
+    parallel = clone(clf).set_params(n_jobs=2).fit(X, y).decision_function(X)
+    np.testing.assert_allclose(parallel, sequential)
 
 
 def test_baseline_cross_val_score_after_resampler(estimator):

@@ -235,7 +235,7 @@ class BaseSequenceClassifier(ClassifierMixin, BaseEstimator):
         if len(self.classes_) < 2:
             raise ValueError(
                 f"{type(self).__name__} needs motions of at least 2 classes; "
-                f"got 1 class ({self.classes_[0]!r})."
+                f"got 1 class ({self.classes_.tolist()[0]!r})."
             )
         y_encoded = encoder.transform(y)
         if self.standardize:
@@ -255,11 +255,10 @@ class BaseSequenceClassifier(ClassifierMixin, BaseEstimator):
                 delayed(_call_recording_warnings)(self._fit_class, motions_k, seed)
                 for motions_k, seed in zip(per_class, seeds, strict=True)
             )
+        labels = self.classes_.tolist()  # plain Python values for messages
         for k, (_, raised) in enumerate(results):
             for message, category in raised:
-                warnings.warn(
-                    f"class {self.classes_[k]!r}: {message}", category, stacklevel=2
-                )
+                warnings.warn(f"class {labels[k]!r}: {message}", category, stacklevel=2)
         self.class_models_ = [model for model, _ in results]
         return self
 
