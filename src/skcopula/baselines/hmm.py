@@ -1,5 +1,6 @@
 """Gaussian hidden Markov models, one per class (hmmlearn)."""
 
+import warnings
 from numbers import Integral, Real
 
 import numpy as np
@@ -8,6 +9,7 @@ from scipy.linalg import solve_triangular
 from sklearn.utils._param_validation import Interval, StrOptions
 
 from .._sequences import motion_lengths
+from ..exceptions import DegenerateModelWarning
 from ._base import (
     BaseSequenceClassifier,
     _captured,
@@ -350,8 +352,5 @@ def _shaped_covars(variances, covariance_type):
 
 
 def _degenerate(message):
-    import warnings
-
-    from ..exceptions import DegenerateModelWarning
-
+    """Emit a DegenerateModelWarning from a per-class fit."""
     warnings.warn(message, DegenerateModelWarning, stacklevel=3)
