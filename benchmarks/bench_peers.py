@@ -50,8 +50,10 @@ BEST = {
 }
 
 
-def _ec(**params):
-    return make_pipeline(LowPassResampler(), CopulaTemplateClassifier(**params))
+def _ec(n_points=None, **params):
+    return make_pipeline(
+        LowPassResampler(n_points=n_points), CopulaTemplateClassifier(**params)
+    )
 
 
 def _features_ridge():
@@ -119,6 +121,7 @@ METHODS = {
         pyramid=(1, 2, 4), marginals="quantiles", n_quantiles=3
     ),
     "EC pyramid+marginals+trend": lambda: _ec(**BEST),
+    "EC best @64 points": lambda: _ec(n_points=64, **BEST),
     "EC pyramid log-Euclidean": lambda: _ec(pyramid=(1, 2, 4), metric="log_euclidean"),
     "features+ridge": _features_ridge,
     "TC": lambda: _baseline("TC"),
@@ -186,7 +189,9 @@ def evaluate_open_set(factory, X, y, n_folds):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--datasets", default="synthetic,vmg30,natops")
-    parser.add_argument("--methods", default=",".join(METHODS))
+    parser.add_argument(
+        "--methods", default=",".join(METHODS), help="comma-separated names"
+    )
     parser.add_argument("--folds", type=int, default=10)
     parser.add_argument(
         "--open-set",
