@@ -160,3 +160,15 @@ def test_paper_configuration_collapses_where_default_recognises():
         pred = paper.predict(X_test)
     assert len(set(pred)) == 1
     assert np.mean(pred == y[~train]) <= 1 / 6 + 1e-12
+
+
+@pytest.mark.parametrize("covariance_type", ["diag", "spherical", "full", "tied"])
+@pytest.mark.parametrize("topology", ["left-right", "ergodic"])
+def test_every_covariance_type_and_topology_recognises(covariance_type, topology):
+    """Each covariance type trains under both topologies and recognises."""
+    X, y = _motions(n_per_class=6)
+    clf = HMMSequenceClassifier(
+        n_states=3, covariance_type=covariance_type, topology=topology, random_state=0
+    ).fit(X[::2], y[::2])
+    assert all(model is not None for model in clf.class_models_)
+    assert clf.score(X[1::2], y[1::2]) == 1.0
