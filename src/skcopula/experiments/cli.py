@@ -271,7 +271,7 @@ def _read_ts_folder(paths):
         target=np.concatenate([np.asarray(b.target) for b in parts]),
         groups=None,
         channel_names=None,
-        name=", ".join(p.name for p in paths),
+        name=" + ".join(p.name for p in paths),
     )
 
 
@@ -298,6 +298,7 @@ def _load_dataset(args, parser):
             bunch = _read_ts_folder([path])
         elif sorted(path.glob("*.ts")):
             bunch = _read_ts_folder(sorted(path.glob("*.ts")))
+            bunch.name = f"{path.name} ({bunch.name} pooled)"
         else:
             from ..datasets import read_trials
 
