@@ -82,6 +82,7 @@ def test_cli_benchmark_reads_trial_folder(tmp_path, capsys):
             )
     argv = ["benchmark", "--dataset", str(tmp_path), "--drop-columns", "2"]
     argv += ["--n-splits", "3", "--methods", "EC", "--n-points", "10", "--quiet"]
+    argv += ["--n-jobs", "1"]
     assert main(argv) == 0
     out = capsys.readouterr().out
     assert "6 motions, 2 classes" in out
@@ -115,7 +116,7 @@ def test_cli_benchmark_pools_ts_folder(tmp_path, capsys):
 
     _write_ts(tmp_path / "toy_TRAIN.ts", [case(c) for c in "aabb"])
     _write_ts(tmp_path / "toy_TEST.ts", [case(c) for c in "ab"])
-    argv = ["benchmark", "--dataset", str(tmp_path), "--n-splits", "3"]
+    argv = ["benchmark", "--dataset", str(tmp_path), "--n-splits", "3", "--n-jobs", "1"]
     assert main([*argv, "--methods", "EC", "--n-points", "10", "--quiet"]) == 0
     assert "6 motions, 2 classes" in capsys.readouterr().out
 
