@@ -2,18 +2,40 @@
 
 The paper's method (a template of pairwise Spearman's rho per class, nearest
 template under a t-norm distance) is :class:`CopulaTemplateClassifier`; its
-pre-processing is :class:`LowPassResampler`.
+pre-processing is :class:`LowPassResampler`. The paper's baselines are
+:class:`TimeClusteringClassifier`, :class:`GMMSequenceClassifier` and
+:class:`HMMSequenceClassifier`; its protocol is
+:class:`~skcopula.model_selection.InvertedStratifiedKFold`.
 """
 
 __version__ = "0.1.0"
 
+# Submodules reachable as attributes (``skcopula.datasets.make_hand_motions``).
+from . import convert as convert
+from . import datasets as datasets
+from . import dependence as dependence
+from . import model_selection as model_selection
+from .baselines import (
+    GMMSequenceClassifier,
+    HMMSequenceClassifier,
+    TimeClusteringClassifier,
+)
 from .classification import CopulaTemplateClassifier
 from .dependence import dependence_matrix, spearman_matrix
+from .features import DependenceFeatures
+from .model_selection import InvertedStratifiedKFold
 from .preprocessing import LowPassResampler
+from .streaming import StreamingRecognizer
 
 __all__ = [
     "CopulaTemplateClassifier",
+    "DependenceFeatures",
+    "GMMSequenceClassifier",
+    "HMMSequenceClassifier",
+    "InvertedStratifiedKFold",
     "LowPassResampler",
+    "StreamingRecognizer",
+    "TimeClusteringClassifier",
     "__version__",
     "dependence_matrix",
     "spearman_matrix",
