@@ -40,7 +40,7 @@ def test_registry_paper_methods_are_the_default_four():
     assert set(paper_methods()) < set(available_methods())
 
 
-@pytest.mark.parametrize("name", ["EC", "TC", "GMM", "HMM", "HMM-paper"])
+@pytest.mark.parametrize("name", available_methods())
 def test_make_method_returns_resampler_pipeline(name):
     """Every built-in factory gives a pipeline with a sweepable n_points."""
     pipe = make_method(name, random_state=0)
@@ -279,3 +279,12 @@ def test_run_benchmark_failed_cell_is_recorded(scratch_registry, small_data):
     assert res.best_k == {"EC-pyr3": 8}
     assert [f[:2] for f in res.info["failures"]] == [("EC-pyr3", 4)]
     assert "at least 6 frames" in res.info["failures"][0][2]
+
+
+def test_builtin_copula_variants_run(small_data):
+    """The registered variants of the copula classifier run at k = 8 without failures."""
+    X, y, _ = small_data
+    variants = [name for name in available_methods() if name.startswith("EC-")]
+    res = run_benchmark(X, y, methods=variants, n_points=[8], n_splits=3)
+    assert res.info["failures"] == []
+    assert res.results.rate.between(0, 1).all()

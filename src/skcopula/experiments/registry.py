@@ -265,6 +265,21 @@ def _hmm_paper(random_state=None):
     )
 
 
+def _ec_variant(**params):
+    """A factory of the copula classifier with ``params`` (not the paper's)."""
+
+    def factory(random_state=None):
+        return make_pipeline(LowPassResampler(), CopulaTemplateClassifier(**params))
+
+    return factory
+
+
+#: The copula-classifier variants beyond the paper. A pyramid level ``L``
+#: needs at least ``2 L`` re-sampled points; smaller ``k`` are reported as
+#: failed cells.
+_PYRAMID = {"pyramid": (1, 2, 4)}
+_MARGINALS = {**_PYRAMID, "marginals": "quantiles", "n_quantiles": 3}
+
 #: The methods registered when the package is imported: ``(name, factory,
 #: paper, description)``. New variants of the copula classifier go here.
 _BUILTIN_METHODS = [
@@ -273,6 +288,30 @@ _BUILTIN_METHODS = [
     ("GMM", _gmm, True, "Time-indexed Gaussian mixture per class"),
     ("HMM", _hmm, True, "Gaussian HMM per class (diagonal, variance floor)"),
     ("HMM-paper", _hmm_paper, False, "Gaussian HMM, the paper's collapsing setup"),
+    (
+        "EC-pyramid",
+        _ec_variant(**_PYRAMID),
+        False,
+        "EC with a temporal pyramid of templates (levels 1, 2, 4)",
+    ),
+    (
+        "EC-marginals",
+        _ec_variant(**_MARGINALS),
+        False,
+        "EC-pyramid plus per-channel marginal quantiles (3 per segment)",
+    ),
+    (
+        "EC-trend",
+        _ec_variant(**_MARGINALS, time_channel=True),
+        False,
+        "EC-marginals plus the dependence of every channel on time",
+    ),
+    (
+        "EC-logeuclid",
+        _ec_variant(**_PYRAMID, metric="log_euclidean"),
+        False,
+        "EC-pyramid with the log-Euclidean distance of SPD matrices",
+    ),
 ]
 
 for _name, _factory, _paper, _description in _BUILTIN_METHODS:
