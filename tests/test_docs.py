@@ -232,3 +232,11 @@ def test_docs_page_code_compiles(page):
     """Every Python example of the documentation pages is valid Python."""
     for k, block in enumerate(_code_blocks(page)):
         compile(block, f"{page}, block {k + 1}", "exec")
+
+
+def test_api_page_names_top_level_imports():
+    """The API page's list of top-level imports is the package's ``__all__``."""
+    text = API_PAGE.read_text(encoding="utf-8")
+    listed = re.search(r"``from skcopula import ([^`]+)``", text).group(1)
+    names = {n.strip() for n in listed.replace("\n", " ").split(",")}
+    assert names == set(skcopula.__all__) - {"__version__"}
