@@ -203,9 +203,21 @@ _REQUEST_METHOD = re.compile(r"^set_\w+_request$")
 
 
 def _skip_member(app, what, name, obj, skip, options):
-    """Leave out scikit-learn's generated metadata-request setters."""
+    """Document only the members skcopula defines.
+
+    Methods inherited from scikit-learn (``get_params``, ``set_output``, the
+    generated ``set_*_request`` setters) and from Python's builtins are
+    documented by their own projects; their docstrings refer to pages of
+    those projects.
+    """
     if _REQUEST_METHOD.match(name):
         return True
+    if what in ("class", "exception"):
+        module = getattr(obj, "__module__", None)
+        if module is None:
+            module = getattr(getattr(obj, "__objclass__", None), "__module__", None)
+        if module is not None and not module.startswith("skcopula"):
+            return True
     return skip
 
 
