@@ -58,6 +58,42 @@ _LO = np.array([c[1] for c in CHANNELS])
 _HI = np.array([c[2] for c in CHANNELS])
 _M = len(CHANNELS)
 _LEVELS = 256
+_SPAN = _HI - _LO
+
+# Trial-to-trial variation (range units unless said; all scaled by
+# ``variation``). Repeated grasps of one object differ by a few degrees per
+# joint (hand placement on the object): about 4 degrees along the synergies
+# plus 3 degrees per joint.
+_POSTURE_SYNERGY_SD = 0.14
+_POSTURE_JOINT_SD = 0.03
+_APERTURE_SD = 0.12  # maximum grip aperture varies with reach and placement
+_PHASE_SD = 0.03  # phase boundaries (about 90 ms of a 3 s trial)
+_LAG_SD = 0.012  # per-joint onset lags
+# Local speed changes and pauses of the time warp.
+_RATE_KNOTS = 6
+_RATE_SD = 0.3
+_PAUSE_PROBABILITY = 0.3
+# The glove sits a little differently on the hand in every trial (it is
+# re-donned or slips, and resistive bend sensors drift): per-trial, per-sensor
+# offset in degrees and relative gain.
+_REFIT_OFFSET_DEG = 2.5
+_REFIT_GAIN_SD = 0.04
+# Bend sensors over neighbouring joints pick up each other's bending: an
+# abduction sensor reads part of the flexion of the two MCP joints beside it,
+# the thumb abduction part of the thumb rotation, the palm arch part of the
+# ring and little MCP flexion. Per subject (hand size and glove fit).
+_CROSSTALK = (
+    (15, (4, 7)),
+    (16, (7, 10)),
+    (17, (10, 13)),
+    (3, (0,)),
+    (18, (10, 13)),
+)
+_CROSSTALK_RANGE = (0.05, 0.25)
+# Sensor glitches per trial and moving channel: a spike of a few frames, or
+# the reading stuck for a moment (a bad contact, a lost serial packet).
+_SPIKE_PROBABILITY = 0.005
+_STUCK_PROBABILITY = 0.005
 
 # Channel groups, for lags and masks.
 _THUMB = [0, 1, 2, 3]
@@ -457,7 +493,7 @@ IN_HAND_MANIPULATIONS = {
     "pencil_complex_rotation": _manipulation(
         "writing_tripod",
         _G["writing_tripod"]["target"],
-        still=("little_pip",),
+        still=("little_pip", "ring_little_abduction"),
         steps=[
             (_vector(thumb_ip=0.2, index_pip=-0.2, middle_pip=0.15), 0.0, 0.3),
             (_vector(thumb_rotation=0.15, index_mcp=0.15, wrist_yaw=-0.12), 0.25, 0.55),
@@ -561,15 +597,34 @@ def _draw_subject(rng, n_classes):
         "timing": rng.normal(0.0, 0.03, 2),
         "frequency": rng.uniform(0.75, 1.3),
         "phase": rng.normal(0.0, 0.6, _M),
+        "crosstalk": rng.uniform(*_CROSSTALK_RANGE, len(_CROSSTALK)),
     }
 
 
-def _time_warp(rng, n):
-    """A smooth, strictly increasing warp of [0, 1] onto itself."""
+def _time_warp(rng, n, variation):
+    """A smooth, strictly increasing warp of [0, 1] onto itself.
+
+    A global warp (the motion is early or late overall), then local changes
+    of speed (each phase of the motion has its own duration) and, in some
+    trials, a pause (a hesitation before closing, a re-grip).
+    """
     t = np.linspace(0.0, 1.0, n)
     a = float(np.clip(rng.normal(0.0, 0.25), -0.5, 0.5))
     b = float(np.clip(rng.normal(0.0, 0.12), -0.3, 0.3))
-    return t + a * np.sin(np.pi * t) / np.pi + b * np.sin(2.0 * np.pi * t) / (2 * np.pi)
+    knots = np.linspace(0.0, 1.0, _RATE_KNOTS)
+    rate = np.exp(
+        np.interp(t, knots, rng.normal(0.0, _RATE_SD * variation, knots.size))
+    )
+    if rng.random() < _PAUSE_PROBABILITY * min(variation, 1.0):
+        centre, width = rng.uniform(0.25, 0.85), rng.uniform(0.03, 0.08)
+        rate = rate * (1.0 - 0.9 * np.exp(-0.5 * ((t - centre) / width) ** 2))
+    local = np.cumsum(rate)
+    local = (local - local[0]) / max(local[-1] - local[0], 1e-12)
+    return (
+        local
+        + a * np.sin(np.pi * local) / np.pi
+        + b * np.sin(2.0 * np.pi * local) / (2 * np.pi)
+    )
 
 
 def _drift(rng, t, seconds, amplitude):
@@ -591,16 +646,17 @@ def _grasp_course(spec, style, subject, rng, t, variation, approach=(0.12, 0.42)
     """The time course of one grasp in range units: (n, 21), and its rest."""
     target = spec["target"] + style
     target = target + variation * (
-        _SYNERGIES @ rng.normal(0.0, 0.05, _K) + rng.normal(0.0, 0.02, _M)
+        _SYNERGIES @ rng.normal(0.0, _POSTURE_SYNERGY_SD, _K)
+        + rng.normal(0.0, _POSTURE_JOINT_SD, _M)
     )
-    aperture = spec["aperture"] * (1.0 + variation * rng.normal(0.0, 0.08))
+    aperture = spec["aperture"] * (1.0 + variation * rng.normal(0.0, _APERTURE_SD))
     rest = _REST + variation * rng.normal(0.0, 0.02, _M)
     preshape = rest + np.where(spec["involved"], aperture, 0.0) * (_OPEN - rest)
-    jitter = variation * rng.normal(0.0, 0.02, 4)
+    jitter = variation * rng.normal(0.0, _PHASE_SD, 4)
     start_a, end_a = approach[0] + jitter[0], approach[1] + jitter[1]
     start_c = spec["close"][0] + subject["timing"][0] + jitter[2]
     end_c = spec["close"][1] + subject["timing"][1] + jitter[3]
-    lags = _joint_lags(rng, 0.015 * variation) + subject["lags"]
+    lags = _joint_lags(rng, _LAG_SD * variation) + subject["lags"]
     lags[_THUMB] += spec["thumb_lag"]
     opening = _ramp(t, start_a + lags, end_a + lags)
     closing = _ramp(t, start_c + lags, end_c + lags)
@@ -608,7 +664,16 @@ def _grasp_course(spec, style, subject, rng, t, variation, approach=(0.12, 0.42)
 
 
 _GAIN = 0.45  # amplitude of the manipulation patterns
-_SPREAD_IN_HAND = 3.0  # their trial-to-trial variation, relative to grasps
+_SPREAD_IN_HAND = 1.8  # their trial-to-trial variation, relative to grasps
+# Irregular rhythm of the periodic patterns: the frequency and the amplitude
+# of the cycles change slowly within a trial (relative sd, times variation).
+_RHYTHM_SD = 0.2
+_CYCLE_AMPLITUDE_SD = 0.25
+# The object moves in the hand during a manipulation, and the grip follows it:
+# a slow random walk of the posture over the manipulation phase (sd at its
+# end, along the synergies and per joint, times variation).
+_OBJECT_POSE_SYNERGY_SD = 0.2
+_OBJECT_POSE_JOINT_SD = 0.04
 
 
 def _manipulation_course(spec, style, subject, rng, t, seconds, variation):
@@ -627,22 +692,63 @@ def _manipulation_course(spec, style, subject, rng, t, seconds, variation):
         da, db = v * rng.normal(0.0, 0.04, 2)
         ramp = _smoothstep((u - a - da) / max(b - a + db, 0.05))
         course = course + _GAIN * scale * delta * ramp[:, None]
+    knots = np.linspace(0.0, 1.0, _RATE_KNOTS)
+    walk = np.cumsum(rng.normal(0.0, 1.0, (knots.size, _K + _M)), axis=0)
+    walk = variation * (walk - walk[0]) / np.sqrt(knots.size - 1)
+    pose = np.column_stack([np.interp(u, knots, w) for w in walk.T])
+    course = course + _OBJECT_POSE_SYNERGY_SD * pose[:, :_K] @ _SYNERGIES.T
+    course = course + _OBJECT_POSE_JOINT_SD * pose[:, _K:]
     if spec["cycles"] is not None:
         freq, amps, phases = spec["cycles"]
         freq = freq * subject["frequency"] * (1.0 + v * rng.normal(0.0, 0.1))
         amps = amps * np.clip(1.0 + v * rng.normal(0.0, 0.15, _M), 0.2, None)
         phases = phases + subject["phase"] + v * rng.normal(0.0, 0.3, _M)
         envelope = _smoothstep(u / 0.1) * _smoothstep((1.0 - u) / 0.1)
-        elapsed = (t - start) * seconds
+        rate, level = (
+            np.exp(np.interp(t, knots, variation * rng.normal(0.0, sd, knots.size)))
+            for sd in (_RHYTHM_SD, _CYCLE_AMPLITUDE_SD)
+        )
+        elapsed = np.cumsum(np.diff(t, prepend=t[0]) * rate) * seconds
+        elapsed = elapsed - np.interp(start, t, elapsed)
         wave = np.sin(2 * np.pi * freq * elapsed[:, None] + phases)
-        course = course + _GAIN * envelope[:, None] * amps * wave
+        course = course + _GAIN * (envelope * level)[:, None] * amps * wave
     return course, rest
 
 
-def _quantise(u):
-    """8-bit quantisation of range units to degrees."""
-    q = np.clip(np.rint(u * (_LEVELS - 1)), 0, _LEVELS - 1)
-    return _LO + q * ((_HI - _LO) / (_LEVELS - 1))
+def _crosstalk(course, coefficients):
+    """Add to each coupled sensor part of the bending of its neighbours."""
+    out = course.copy()
+    for c, (j, neighbours) in zip(coefficients, _CROSSTALK, strict=True):
+        out[:, j] += c * (
+            course[:, neighbours].mean(axis=1) - _REST[list(neighbours)].mean()
+        )
+    return out
+
+
+def _glove_fit(rng, variation):
+    """Per-trial gain and offset (range units) of every sensor."""
+    gain = np.exp(variation * rng.normal(0.0, _REFIT_GAIN_SD, _M))
+    offset = variation * rng.normal(0.0, _REFIT_OFFSET_DEG, _M) / _SPAN
+    return gain, offset
+
+
+def _levels(u):
+    """8-bit quantisation of range units: integer levels 0 to 255."""
+    return np.clip(np.rint(u * (_LEVELS - 1)), 0, _LEVELS - 1)
+
+
+def _glitch(rng, levels, still):
+    """Sensor glitches on the moving channels: short spikes, stuck readings."""
+    n = levels.shape[0]
+    moving = np.setdiff1d(np.arange(_M), still)
+    for j in moving[rng.random(moving.size) < _SPIKE_PROBABILITY]:
+        at, width = rng.randint(0, n), rng.randint(1, 4)
+        jump = rng.choice([-1, 1]) * rng.randint(8, 41)
+        levels[at : at + width, j] = np.clip(levels[at : at + width, j] + jump, 0, 255)
+    for j in moving[rng.random(moving.size) < _STUCK_PROBABILITY]:
+        at, width = rng.randint(0, n), rng.randint(5, 31)
+        levels[at : at + width, j] = levels[at, j]
+    return levels
 
 
 @validate_params(
@@ -737,7 +843,6 @@ def make_hand_motions(
     (20, ['coin_to_palm', 'cut_with_scissors'])
     """
     rng = check_random_state(random_state)
-    variation = 0.6 * variation
     classes = []
     if kind in ("grasp", "both"):
         classes += [(name, "grasp", spec) for name, spec in GRASPS.items()]
@@ -752,7 +857,7 @@ def make_hand_motions(
             for c, (name, family, spec) in enumerate(classes):
                 seconds = duration / subject["speed"] * np.exp(rng.normal(0.0, 0.08))
                 n = max(int(round(seconds * frame_rate)), 8)
-                t = _time_warp(rng, n)
+                t = _time_warp(rng, n, variation)
                 if family == "grasp":
                     course, rest = _grasp_course(
                         spec, subject["style"][c], subject, rng, t, variation
@@ -762,11 +867,15 @@ def make_hand_motions(
                         spec, subject["style"][c], subject, rng, t, seconds, variation
                     )
                 course = course + _drift(rng, t, seconds, 0.012)
+                course = _crosstalk(course, subject["crosstalk"])
                 course = course + rng.normal(0.0, noise, course.shape)
                 still = spec["still"]
                 course[:, still] = rest[still]
-                u = 0.5 + subject["gain"] * (course - 0.5) + subject["offset"]
-                data.append(_quantise(u))
+                gain, offset = _glove_fit(rng, variation)
+                u = 0.5 + gain * subject["gain"] * (course - 0.5)
+                u = u + subject["offset"] + offset
+                levels = _glitch(rng, _levels(u), still)
+                data.append(_LO + levels * (_SPAN / (_LEVELS - 1)))
                 target.append(name)
                 groups.append(subject_id)
                 repeats.append(repeat)
