@@ -64,8 +64,8 @@ _SPAN = _HI - _LO
 # ``variation``). Repeated grasps of one object differ by a few degrees per
 # joint (hand placement on the object): about 4 degrees along the synergies
 # plus 3 degrees per joint.
-_POSTURE_SYNERGY_SD = 0.14
-_POSTURE_JOINT_SD = 0.03
+_POSTURE_SYNERGY_SD = 0.1
+_POSTURE_JOINT_SD = 0.025
 _APERTURE_SD = 0.12  # maximum grip aperture varies with reach and placement
 _PHASE_SD = 0.03  # phase boundaries (about 90 ms of a 3 s trial)
 _LAG_SD = 0.012  # per-joint onset lags
@@ -681,10 +681,12 @@ def _manipulation_course(spec, style, subject, rng, t, seconds, variation):
     grip = dict(GRASPS[spec["grip"]])
     grip["target"] = spec["target"]
     grip["close"] = (0.2, 0.34)
+    # Manipulations vary more than grasps, their grip too: the object lies
+    # differently each time it is picked up.
+    v = _SPREAD_IN_HAND * variation
     course, rest = _grasp_course(
-        grip, 1.5 * style, subject, rng, t, variation, approach=(0.04, 0.18)
+        grip, 1.5 * style, subject, rng, t, v, approach=(0.04, 0.18)
     )
-    v = _SPREAD_IN_HAND * variation  # manipulations vary more than grasps
     start = 0.38 + v * rng.normal(0.0, 0.02)
     u = np.clip((t - start) / (0.97 - start), 0.0, 1.0)
     for delta, a, b in spec["steps"]:
