@@ -2,8 +2,9 @@
 
 Prints, for ``make_hand_motions(kind, random_state=seed)``, the recognition
 rate (mean and standard deviation over folds, in %) of the paper's method at
-several numbers of re-sampled points and of a 1-nearest-neighbour baseline on
-re-sampled, flattened motions, under
+several numbers of re-sampled points, of the paper's baselines (TC, GMM, HMM
+of :mod:`skcopula.baselines` with their defaults, on 15 re-sampled points)
+and of a 1-nearest-neighbour baseline on re-sampled, flattened motions, under
 
 * within one subject, the paper's 1/10 protocol (one trial of each class
   trains, the other nine test; ten folds per subject);
@@ -20,6 +21,7 @@ Usage::
 
 import argparse
 import time
+import warnings
 
 import numpy as np
 from sklearn.model_selection import LeaveOneGroupOut, cross_val_score
@@ -28,7 +30,13 @@ from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import FunctionTransformer
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
+from skcopula.baselines import (
+    GMMSequenceClassifier,
+    HMMSequenceClassifier,
+    TimeClusteringClassifier,
+)
 from skcopula.datasets import make_hand_motions
+from skcopula.exceptions import SkcopulaWarning
 
 
 def _flatten(X):
@@ -44,6 +52,14 @@ def models():
         for k in (5, 15, 60)
     }
     out["EC all frames"] = make_pipeline(LowPassResampler(), CopulaTemplateClassifier())
+    for name, baseline in (
+        ("TC", TimeClusteringClassifier),
+        ("GMM", GMMSequenceClassifier),
+        ("HMM", HMMSequenceClassifier),
+    ):
+        out[f"{name} k=15"] = make_pipeline(
+            LowPassResampler(n_points=15), baseline(random_state=0)
+        )
     out["1-NN k=30"] = make_pipeline(
         LowPassResampler(n_points=30),
         FunctionTransformer(_flatten),
@@ -87,11 +103,19 @@ def main(argv=None):
     header = "| model | " + " | ".join(folds) + " |"
     print(header)
     print("|" + "---|" * (len(folds) + 1))
-    for name, model in models().items():
+    with warnings.catch_warnings():
+        # degenerate class models (one training motion) are expected here
+        warnings.simplefilter("ignore", SkcopulaWarning)
+        _table(models(), folds, data, args.n_jobs)
+
+
+def _table(models, folds, data, n_jobs):
+    """Print one Markdown row per model: mean +- sd over the folds of each."""
+    for name, model in models.items():
         cells = []
         for cv in folds.values():
             scores = 100 * cross_val_score(
-                model, data.data, data.target, cv=cv, n_jobs=args.n_jobs
+                model, data.data, data.target, cv=cv, n_jobs=n_jobs
             )
             cells.append(f"{scores.mean():.1f} +- {scores.std():.1f}")
         print(f"| {name} | " + " | ".join(cells) + " |")

@@ -124,3 +124,24 @@ def test_make_hand_motions_separable_not_trivial(grasps):
         == grasps.target[g == 0]
     )
     assert 1 / 13 < across < within
+
+
+def test_make_hand_motions_variation_spreads_postures():
+    """Held postures of one class vary more across trials with variation=1
+    than with variation=0, by a few degrees per joint."""
+
+    def spread(variation):
+        b = make_hand_motions(
+            n_subjects=1, n_repeats=10, variation=variation, random_state=0
+        )
+        held = np.array(
+            [
+                m[-10:].mean(axis=0)
+                for m, y in zip(b.data, b.target, strict=True)
+                if y == "medium_wrap"
+            ]
+        )
+        return np.median(held.std(axis=0))
+
+    low, high = spread(0.0), spread(1.0)
+    assert high > 2 * low and 2.0 < high < 10.0

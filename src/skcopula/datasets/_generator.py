@@ -9,10 +9,13 @@ data-glove recordings contain (see ``descr/hand_motions.rst`` and
   class-specific time course (rest, approach and preshape, close, hold for
   grasps; a grasp followed by periodic or multi-phase finger patterns for
   in-hand manipulations);
-* per-subject differences (sensor gain and offset, style offsets of the
-  postures, timing habits, speed);
-* per-trial time warping, amplitude and timing variation, slow synergy drift
-  and tremor, sensor noise;
+* per-subject differences (sensor gain and offset, cross-talk between
+  neighbouring sensors, style offsets of the postures, timing habits, speed);
+* per-trial time warping with local speed changes and pauses, posture,
+  amplitude and timing variation, the glove's fit (per-sensor offset and
+  gain), slow synergy drift and tremor, sensor noise and rare glitches;
+* for in-hand manipulations, more variation, an irregular rhythm and the
+  object moving in the hand;
 * 8-bit quantisation of every channel over its range, and joints that do not
   move in a motion (exactly constant channels).
 
@@ -809,8 +812,9 @@ def make_hand_motions(
         each channel's range (one 8-bit step is 1/255, about 0.0039).
     variation : float, default=1.0
         Scale of the trial-to-trial variation (posture, timing, amplitude,
-        frequency); 0 makes the trials of a subject differ only by time
-        warping, length, drift and noise.
+        frequency, glove fit, local speed changes and pauses); 0 makes the
+        trials of a subject differ only by a global time warp, length,
+        drift, noise and rare sensor glitches.
     random_state : int, RandomState instance or None, default=None
         Seed of the subjects and trials.
     return_X_y : bool, default=False
