@@ -11,7 +11,7 @@ have zero dependence with every other joint.
 
 Here we build the template of one grasp from ten synthetic trials of one
 subject and draw it as a heatmap, with its threshold of eq. 11 for the
-paper's ``alpha = 10``.
+paper's ``alpha = 10`` (the paper's big-ball template has 28.46).
 """
 
 import matplotlib.pyplot as plt

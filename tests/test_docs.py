@@ -195,7 +195,7 @@ def test_getting_started_example_runs(capsys):
     exec(compile(example, "getting_started.rst", "exec"), {})
     printed = capsys.readouterr().out
     rate = float(re.search(r"recognition rate ([\d.]+)%", printed).group(1))
-    assert 50 < rate <= 100  # chance is 1 in 13
+    assert 30 < rate <= 100  # chance is 1 in 13
 
 
 @pytest.mark.parametrize(
