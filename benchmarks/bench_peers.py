@@ -50,9 +50,10 @@ BEST = {
 }
 
 
-def _ec(n_points=None, **params):
+def _ec(n_points=None, cutoff=0.2, **params):
     return make_pipeline(
-        LowPassResampler(n_points=n_points), CopulaTemplateClassifier(**params)
+        LowPassResampler(n_points=n_points, cutoff=cutoff),
+        CopulaTemplateClassifier(**params),
     )
 
 
@@ -122,6 +123,7 @@ METHODS = {
     ),
     "EC pyramid+marginals+trend": lambda: _ec(**BEST),
     "EC best @64 points": lambda: _ec(n_points=64, **BEST),
+    "EC best @64, no filter": lambda: _ec(n_points=64, cutoff=None, **BEST),
     "EC pyramid log-Euclidean": lambda: _ec(pyramid=(1, 2, 4), metric="log_euclidean"),
     "features+ridge": _features_ridge,
     "TC": lambda: _baseline("TC"),
