@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from sklearn.pipeline import make_pipeline
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
@@ -157,3 +159,25 @@ def test_unfitted_classifier_raises():
 
     with pytest.raises(NotFittedError):
         StreamingRecognizer(CopulaTemplateClassifier())
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    values=st.lists(st.integers(-3, 3), min_size=8, max_size=60),
+    window=st.integers(2, 12),
+)
+def test_incremental_ranks_property(values, window):
+    """For any quantised stream, the window matrix equals the batch one."""
+    stream = np.column_stack(
+        [np.asarray(values, float), np.roll(values, 3), np.asarray(values) % 2]
+    ).astype(float)
+    rng = np.random.default_rng(0)
+    X = [rng.normal(size=(20, 3)) for _ in range(2)]
+    live = StreamingRecognizer(
+        CopulaTemplateClassifier().fit(X, [0, 1]), window=window, min_frames=2
+    )
+    for i, frame in enumerate(stream):
+        live.update(frame)
+        if i >= 1:
+            batch = spearman_matrix(stream[max(0, i - window + 1) : i + 1])
+            np.testing.assert_allclose(live.window_matrix(), batch, atol=1e-10)
