@@ -123,7 +123,7 @@ METHODS = {
     ),
     "EC pyramid+marginals+trend": lambda: _ec(**BEST),
     "EC best @64 points": lambda: _ec(n_points=64, **BEST),
-    "EC best @64, no filter": lambda: _ec(n_points=64, cutoff=None, **BEST),
+    "EC best @64 unfiltered": lambda: _ec(n_points=64, cutoff=None, **BEST),
     "EC pyramid log-Euclidean": lambda: _ec(pyramid=(1, 2, 4), metric="log_euclidean"),
     "features+ridge": _features_ridge,
     "TC": lambda: _baseline("TC"),
