@@ -411,10 +411,12 @@ def _write_outputs(out, result, table, X, y, bunch, subjects, quiet):
 
 def _benchmark(args, parser):
     if args.list_methods:
-        for name in available_methods():
+        names = available_methods()
+        width = max(len(name) for name in names)
+        for name in names:
             method = get_method(name)
             mark = "*" if method.paper else " "
-            print(f"{mark} {name:12s} {method.description}")
+            print(f"{mark} {name:{width}s} {method.description}")
         return 0
     if args.backend == "dask":
         try:

@@ -274,6 +274,22 @@ def _ec_variant(**params):
     return factory
 
 
+def _ec_features_ridge(random_state=None):
+    """Dependence features of the best variant, then a ridge classifier."""
+    import numpy as np
+    from sklearn.linear_model import RidgeClassifierCV
+    from sklearn.preprocessing import StandardScaler
+
+    from ..features import DependenceFeatures
+
+    return make_pipeline(
+        LowPassResampler(),
+        DependenceFeatures(**_MARGINALS, time_channel=True),
+        StandardScaler(),
+        RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
+    )
+
+
 #: The copula-classifier variants beyond the paper. A pyramid level ``L``
 #: needs at least ``2 L`` re-sampled points; smaller ``k`` are reported as
 #: failed cells.
@@ -311,6 +327,24 @@ _BUILTIN_METHODS = [
         _ec_variant(**_PYRAMID, metric="log_euclidean"),
         False,
         "EC-pyramid with the log-Euclidean distance of SPD matrices",
+    ),
+    (
+        "EC-riemann",
+        _ec_variant(**_PYRAMID, metric="riemann"),
+        False,
+        "EC-pyramid with the affine-invariant distance and Frechet means",
+    ),
+    (
+        "EC-learned-alpha",
+        _ec_variant(**_MARGINALS, time_channel=True, alpha="learned"),
+        False,
+        "EC-trend with thresholds learned from the training distances",
+    ),
+    (
+        "EC-features-ridge",
+        _ec_features_ridge,
+        False,
+        "EC-trend's features (DependenceFeatures) in a ridge classifier",
     ),
 ]
 
