@@ -202,6 +202,7 @@ def test_pyramid_alpha_thresholds_combine_eq11():
         ({"shrinkage": 2.0}, "'shrinkage' parameter"),
         ({"alpha": "learnt"}, "'alpha' parameter"),
         ({"marginals": "moments"}, "'marginals' parameter"),
+        ({"velocity": 1}, "'velocity' parameter"),
     ],
 )
 def test_bad_extension_parameters_raise(params, match):
@@ -238,3 +239,14 @@ def test_time_channel_templates_hold_trends():
         [spearmanr(X[i][:, 0], np.arange(len(X[i]))).statistic for i in (0, 1)]
     )
     assert clf.templates_[0, 3, 0] == pytest.approx(trend, abs=1e-12)
+
+
+def test_velocity_templates_hold_position_velocity_copula():
+    """velocity doubles the channels; the template mixes positions and diffs."""
+    X, y = _dataset(n_per_class=2)
+    clf = CopulaTemplateClassifier(velocity=True).fit(X, y)
+    assert clf.templates_.shape == (2, 6, 6)
+    rho = np.mean(
+        [spearmanr(X[i][1:, 0], np.diff(X[i][:, 2])).statistic for i in (0, 1)]
+    )
+    assert clf.templates_[0, 0, 5] == pytest.approx(rho, abs=1e-12)

@@ -14,6 +14,7 @@ from skcopula.features import (
     check_pyramid,
     pyramid_blocks,
     split_segments,
+    with_velocity,
 )
 from skcopula.marginals import marginal_quantiles
 
@@ -163,3 +164,47 @@ def test_features_time_channel_is_trend():
     expected = spearmanr(X[1, 15:, 1], np.arange(15)).statistic
     assert F[1, col] == pytest.approx(expected, abs=1e-12)
     assert F.shape == (2, 3 * 3)
+
+
+def test_with_velocity_is_numpy_diff():
+    """Velocity channels are np.diff of the motion beside positions x[1:]."""
+    rng = np.random.default_rng(7)
+    X = _motions(rng, n=2, T=12, m=3)
+    A = with_velocity(X)
+    np.testing.assert_array_equal(A[:, :, :3], X[:, 1:])
+    np.testing.assert_array_equal(A[:, :, 3:], np.diff(X, axis=1))
+    ragged = with_velocity([X[0], X[1][:7]])
+    np.testing.assert_array_equal(ragged[1][:, 3:], np.diff(X[1][:7], axis=0))
+    assert ragged[1].shape == (6, 6)
+
+
+def test_with_velocity_rejects_short_motions():
+    """Motions too short for two differences are refused clearly."""
+    with pytest.raises(ValueError, match="at least 3 frames"):
+        with_velocity(np.zeros((1, 2, 2)))
+
+
+def test_features_velocity_names_and_values():
+    """With velocity, rho[a,d(b)] is Spearman's rho of a and the diff of b."""
+    rng = np.random.default_rng(8)
+    X = _motions(rng, n=2, T=31, m=2)
+    t = DependenceFeatures(pyramid=(1, 2), velocity=True, marginals="quantiles")
+    F = t.fit_transform(X)
+    names = list(t.get_feature_names_out())
+    assert F.shape == (2, t.n_features_out_) == (2, 3 * (6 + 4 * 5))
+    assert names[:3] == [
+        "rho[ch0,ch1]@1.1",
+        "rho[ch0,d(ch0)]@1.1",
+        "rho[ch0,d(ch1)]@1.1",
+    ]
+    col = names.index("rho[ch0,d(ch1)]@2.1")
+    expected = spearmanr(X[1, 1:16, 0], np.diff(X[1, :, 1])[:15]).statistic
+    assert F[1, col] == pytest.approx(expected, abs=1e-12)
+    col = names.index("q50[d(ch0)]@1.1")
+    assert F[0, col] == pytest.approx(np.median(np.diff(X[0, :, 0])), abs=1e-12)
+
+
+def test_features_velocity_rejects_non_boolean():
+    """velocity must be a boolean."""
+    with pytest.raises(ValueError, match="'velocity' parameter"):
+        DependenceFeatures(velocity="yes").fit(np.zeros((2, 5, 2)))

@@ -191,6 +191,12 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
         last channel: its last row is every channel's rank correlation with
         time, the channel's trend in the segment. The templates are then
         ``(m + 1) x (m + 1)``.
+    velocity : bool, default=False
+        Whether the first differences of every channel join the channels
+        before the motion is cut into segments
+        (:func:`skcopula.features.with_velocity`): the matrices are then
+        ``2 m x 2 m`` (positions first), the copula of positions and
+        velocities, and the marginals include the velocities' quantiles.
 
     Attributes
     ----------
@@ -199,7 +205,8 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
     templates_ : ndarray of shape (n_classes, n_features_in_, n_features_in_)
         Template of the first dependence block: with the default pyramid and
         measure, the paper's motion template of every class (one more row
-        and column with ``time_channel``).
+        and column with ``time_channel``, twice the channels with
+        ``velocity``).
     blocks_ : list of tuple
         ``(kind, measure, level, segment)`` of every block, ``kind`` being
         ``"dependence"`` or ``"marginal"``.
@@ -207,6 +214,7 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
         Templates of every block, ``(n_classes, m, m)`` for dependence and
         ``(n_classes, m, n_quantiles)`` for marginal blocks.
     marginal_scale_ : ndarray of shape (n_features_in_,) or None
+        (``2 * n_features_in_`` with ``velocity``)
         Spread (standard deviation over training motions, segments and
         quantiles) of every channel's marginal quantiles.
     distance_scales_ : ndarray of shape (2,) or None
@@ -294,6 +302,7 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
         "shrinkage": [Interval(Real, 0, 1, closed="both"), None],
         "threshold_quantile": [Interval(Real, 0, 1, closed="both")],
         "time_channel": ["boolean"],
+        "velocity": ["boolean"],
     }
 
     def __init__(
@@ -313,6 +322,7 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
         shrinkage=None,
         threshold_quantile=0.95,
         time_channel=False,
+        velocity=False,
     ):
         self.measure = measure
         self.t = t
@@ -328,6 +338,7 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
         self.shrinkage = shrinkage
         self.threshold_quantile = threshold_quantile
         self.time_channel = time_channel
+        self.velocity = velocity
 
     # ------------------------------------------------------------------
     # configuration
@@ -391,6 +402,7 @@ class CopulaTemplateClassifier(ClassifierMixin, BaseEstimator):
                 pyramid=pyramid,
                 n_quantiles=n_quantiles,
                 time_channel=self.time_channel,
+                velocity=self.velocity,
             )
 
         n_jobs = self.n_jobs

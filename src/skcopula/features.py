@@ -5,8 +5,11 @@ A temporal pyramid cuts every motion into ``L`` equal segments for each level
 its quarters) and computes one dependence matrix per segment, so that the
 order of the phases of a motion (reach, close, hold) is kept, which one
 global matrix discards. Marginal quantiles per segment keep what the copula
-leaves out (Sklar's theorem). :class:`DependenceFeatures` lays all of it out
-as a 2-D feature table for any scikit-learn estimator.
+leaves out (Sklar's theorem). First differences (velocities) can join the
+positions as channels, so that the copula also holds how positions and
+velocities of different channels move together (phase relations: one limb
+rising while another one stops). :class:`DependenceFeatures` lays all of it
+out as a 2-D feature table for any scikit-learn estimator.
 """
 
 from numbers import Integral
@@ -26,6 +29,7 @@ __all__ = [
     "check_pyramid",
     "pyramid_blocks",
     "split_segments",
+    "with_velocity",
 ]
 
 _SYMBOLS = {"spearman": "rho", "kendall": "tau", "gini": "gamma", "blomqvist": "beta"}
@@ -150,6 +154,48 @@ def split_segments(motions, n_segments):
     ]
 
 
+def with_velocity(motions):
+    """Append the first differences of every channel as more channels.
+
+    A motion ``x`` of ``T`` frames becomes ``[x[1:], x[1:] - x[:-1]]`` of
+    ``T - 1`` frames and ``2 m`` channels: frame ``t`` holds the positions at
+    ``t`` and the velocities that led to them (``np.diff``).
+
+    Parameters
+    ----------
+    motions : ndarray of shape (n_motions, n_frames, n_channels) or list
+        Validated motions (see :func:`skcopula._sequences.check_motions`).
+
+    Returns
+    -------
+    augmented : ndarray of shape (n_motions, n_frames - 1, 2 * n_channels) or list
+        A 3-D array for a 3-D input, a list of 2-D arrays otherwise.
+
+    Raises
+    ------
+    ValueError
+        If a motion has fewer than three frames (two velocities are needed
+        for a dependence).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.features import with_velocity
+    >>> X = np.array([[[0.0], [1.0], [3.0]]])
+    >>> with_velocity(X)[0].tolist()
+    [[1.0, 1.0], [3.0, 2.0]]
+    """
+    shortest = int(motion_lengths(motions).min())
+    if shortest < 3:
+        raise ValueError(
+            "velocity=True needs motions of at least 3 frames (two first "
+            f"differences); the shortest motion has {shortest}."
+        )
+    if isinstance(motions, np.ndarray):
+        return np.concatenate([motions[:, 1:], np.diff(motions, axis=1)], axis=2)
+    return [np.column_stack([m[1:], np.diff(m, axis=0)]) for m in motions]
+
+
 def _with_time(segment):
     """Append the frame index as a last channel to every motion of a segment."""
     if isinstance(segment, np.ndarray):
@@ -168,6 +214,7 @@ def pyramid_blocks(
     pyramid=(1,),
     n_quantiles=None,
     time_channel=False,
+    velocity=False,
 ):
     """Dependence matrices and marginal quantiles of every pyramid segment.
 
@@ -187,6 +234,10 @@ def pyramid_blocks(
         index), so that they also hold every channel's rank correlation with
         time in the segment: its trend, rising (+1) or falling (-1). Rank
         measures see the same time channel whatever the length or speed.
+    velocity : bool, default=False
+        Whether the first differences of the channels join them before the
+        motion is cut (:func:`with_velocity`): ``2 m`` channels, positions
+        first, in the dependence matrices and in the marginals.
 
     Returns
     -------
@@ -205,6 +256,8 @@ def pyramid_blocks(
     >>> [(b[0], b[2], b[3], b[4].shape) for b in pyramid_blocks(X, pyramid=(1, 2))]
     [('dependence', 1, 1, (2, 3, 3)), ('dependence', 2, 1, (2, 3, 3)), ('dependence', 2, 2, (2, 3, 3))]
     """
+    if velocity:
+        motions = with_velocity(motions)
     blocks = []
     marginal = []
     for level in pyramid:
@@ -244,6 +297,10 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         Whether to add time as a last channel of the dependence matrices,
         giving every channel's rank correlation with time in every segment
         (named ``rho[a,time]@L.s``).
+    velocity : bool, default=False
+        Whether the first differences of every channel join the channels
+        (:func:`with_velocity`, named ``d(a)``): the dependence of positions
+        and velocities, and the quantiles of the velocities.
 
     Attributes
     ----------
@@ -284,6 +341,7 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         "marginals": [StrOptions({"quantiles"}), None],
         "n_quantiles": [Interval(Integral, 1, None, closed="left")],
         "time_channel": ["boolean"],
+        "velocity": ["boolean"],
     }
 
     def __init__(
@@ -294,12 +352,14 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         marginals=None,
         n_quantiles=5,
         time_channel=False,
+        velocity=False,
     ):
         self.measure = measure
         self.pyramid = pyramid
         self.marginals = marginals
         self.n_quantiles = n_quantiles
         self.time_channel = time_channel
+        self.velocity = velocity
 
     def _settings(self):
         return (
@@ -325,8 +385,10 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         """
         measures, pyramid, n_quantiles = self._settings()
         motions = validate_motions(self, X, reset=True)
+        if self.velocity:
+            motions = with_velocity(motions)
         split_segments(motions, max(pyramid))  # fail early on short motions
-        m = self.n_features_in_
+        m = self.n_features_in_ * (2 if self.velocity else 1)
         md = m + 1 if self.time_channel else m
         per_segment = len(measures) * md * (md - 1) // 2
         if n_quantiles is not None:
@@ -349,7 +411,8 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         check_is_fitted(self)
         measures, pyramid, n_quantiles = self._settings()
         motions = validate_motions(self, X, reset=False)
-        md = self.n_features_in_ + (1 if self.time_channel else 0)
+        m = self.n_features_in_ * (2 if self.velocity else 1)
+        md = m + (1 if self.time_channel else 0)
         iu = np.triu_indices(md, k=1)
         columns = []
         for kind, _, _, _, values in pyramid_blocks(
@@ -358,6 +421,7 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
             pyramid=pyramid,
             n_quantiles=n_quantiles,
             time_channel=self.time_channel,
+            velocity=self.velocity,
         ):
             if kind == "dependence":
                 columns.append(values[:, iu[0], iu[1]])
@@ -390,6 +454,8 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
                     f"input_features has {len(channels)} names, but the transformer "
                     f"was fitted with {self.n_features_in_} channels."
                 )
+        if self.velocity:
+            channels = channels + [f"d({c})" for c in channels]
         dep_channels = channels + (["time"] if self.time_channel else [])
         iu = np.triu_indices(len(dep_channels), k=1)
         names = []
