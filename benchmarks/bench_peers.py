@@ -68,6 +68,17 @@ def _features_ridge():
     )
 
 
+def _features_ridge_velocity():
+    return make_pipeline(
+        LowPassResampler(cutoff=None),
+        DependenceFeatures(
+            marginals="quantiles", n_quantiles=3, time_channel=True, velocity=True
+        ),
+        StandardScaler(),
+        RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
+    )
+
+
 def _znormalised(X, n_points=64):
     A = resample(X, n_points, method="linear")
     std = A.std(axis=1, keepdims=True)
@@ -125,7 +136,11 @@ METHODS = {
     "EC best @64 points": lambda: _ec(n_points=64, **BEST),
     "EC best @64 unfiltered": lambda: _ec(n_points=64, cutoff=None, **BEST),
     "EC pyramid log-Euclidean": lambda: _ec(pyramid=(1, 2, 4), metric="log_euclidean"),
+    "EC best+velocity @64 unfiltered": lambda: _ec(
+        n_points=64, cutoff=None, velocity=True, **BEST
+    ),
     "features+ridge": _features_ridge,
+    "features+velocity+ridge": _features_ridge_velocity,
     "TC": lambda: _baseline("TC"),
     "GMM": lambda: _baseline("GMM"),
     "HMM": lambda: _baseline("HMM"),
@@ -206,7 +221,7 @@ def main(argv=None):
     methods = [m.strip() for m in args.methods.split(",")]
     print(f"1/10 protocol, {args.folds} folds; rate = mean (std) over folds")
     print(
-        f"{'dataset':<10} {'method':<28} {'rate':>7} {'std':>6} {'fit+predict s':>14}"
+        f"{'dataset':<10} {'method':<32} {'rate':>7} {'std':>6} {'fit+predict s':>14}"
     )
     for name in args.datasets.split(","):
         data = load(name)
@@ -219,13 +234,13 @@ def main(argv=None):
                 try:
                     import aeon  # noqa: F401
                 except ImportError:
-                    print(f"{name:<10} {method:<28} (aeon not installed, skipped)")
+                    print(f"{name:<10} {method:<32} (aeon not installed, skipped)")
                     continue
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
                 rate, spread, seconds = evaluate(METHODS[method], X, y, args.folds)
             print(
-                f"{name:<10} {method:<28} {100 * rate:6.1f}% {100 * spread:5.1f} "
+                f"{name:<10} {method:<32} {100 * rate:6.1f}% {100 * spread:5.1f} "
                 f"{seconds:14.2f}",
                 flush=True,
             )
@@ -238,7 +253,7 @@ def main_open_set(args):
         f"{args.folds} folds"
     )
     print(
-        f"{'dataset':<10} {'method':<28} {'open-set acc':>12} "
+        f"{'dataset':<10} {'method':<32} {'open-set acc':>12} "
         f"{'unknown rejected':>16} {'known rejected':>14}"
     )
     for name in args.datasets.split(","):
@@ -250,7 +265,7 @@ def main_open_set(args):
         for method, factory in OPEN_SET_METHODS.items():
             acc, unk, kno = evaluate_open_set(factory, X, y, args.folds)
             print(
-                f"{name:<10} {method:<28} {100 * acc:11.1f}% {100 * unk:15.1f}% "
+                f"{name:<10} {method:<32} {100 * acc:11.1f}% {100 * unk:15.1f}% "
                 f"{100 * kno:13.1f}%",
                 flush=True,
             )
