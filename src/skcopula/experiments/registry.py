@@ -290,6 +290,24 @@ def _ec_features_ridge(random_state=None):
     )
 
 
+def _ec_velocity_ridge(random_state=None):
+    """Whole-motion copula of positions and velocities, then a ridge classifier."""
+    import numpy as np
+    from sklearn.linear_model import RidgeClassifierCV
+    from sklearn.preprocessing import StandardScaler
+
+    from ..features import DependenceFeatures
+
+    return make_pipeline(
+        LowPassResampler(cutoff=None),
+        DependenceFeatures(
+            marginals="quantiles", n_quantiles=3, time_channel=True, velocity=True
+        ),
+        StandardScaler(),
+        RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
+    )
+
+
 #: The copula-classifier variants beyond the paper. A pyramid level ``L``
 #: needs at least ``2 L`` re-sampled points; smaller ``k`` are reported as
 #: failed cells.
@@ -345,6 +363,12 @@ _BUILTIN_METHODS = [
         _ec_features_ridge,
         False,
         "EC-trend's features (DependenceFeatures) in a ridge classifier",
+    ),
+    (
+        "EC-velocity-ridge",
+        _ec_velocity_ridge,
+        False,
+        "Copula of positions and velocities (one level) in a ridge classifier",
     ),
 ]
 
