@@ -181,3 +181,16 @@ def test_incremental_ranks_property(values, window):
         if i >= 1:
             batch = spearman_matrix(stream[max(0, i - window + 1) : i + 1])
             np.testing.assert_allclose(live.window_matrix(), batch, atol=1e-10)
+
+
+def test_velocity_classifier_recomputes_window():
+    """A classifier on velocity channels is served by recomputing the window."""
+    rng = np.random.default_rng(8)
+    clf = _fitted(rng, velocity=True)
+    live = StreamingRecognizer(clf, window=60, hop=10)
+    assert live.mode_ == "recompute"
+    stream = _motion(rng, "pinch", 150)
+    live.update(stream)
+    last = (150 - 60) // 10 * 10 + 60
+    expected = clf.transform([stream[last - 60 : last]])[0]
+    np.testing.assert_allclose(live.distances_, expected, atol=1e-10)

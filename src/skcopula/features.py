@@ -29,6 +29,7 @@ __all__ = [
     "check_pyramid",
     "pyramid_blocks",
     "split_segments",
+    "with_velocity",
 ]
 
 _SYMBOLS = {"spearman": "rho", "kendall": "tau", "gini": "gamma", "blomqvist": "beta"}

@@ -162,6 +162,7 @@ class StreamingRecognizer:
             and len(final.blocks_) == 1
             and final.blocks_[0][:2] == ("dependence", "spearman")
             and not final.time_channel
+            and not getattr(final, "velocity", False)
         )
         self.mode_ = "incremental" if (simple and self.incremental) else "recompute"
         m = final.n_features_in_
