@@ -79,6 +79,21 @@ def _features_ridge_velocity():
     )
 
 
+def _features_ridge_lagged():
+    return make_pipeline(
+        LowPassResampler(cutoff=None),
+        DependenceFeatures(
+            marginals="quantiles",
+            n_quantiles=3,
+            time_channel=True,
+            velocity=True,
+            lags=(0.1, 0.25),
+        ),
+        StandardScaler(),
+        RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
+    )
+
+
 def _znormalised(X, n_points=64):
     A = resample(X, n_points, method="linear")
     std = A.std(axis=1, keepdims=True)
@@ -141,6 +156,7 @@ METHODS = {
     ),
     "features+ridge": _features_ridge,
     "features+velocity+ridge": _features_ridge_velocity,
+    "features+velocity+lagged+ridge": _features_ridge_lagged,
     "TC": lambda: _baseline("TC"),
     "GMM": lambda: _baseline("GMM"),
     "HMM": lambda: _baseline("HMM"),

@@ -5,14 +5,17 @@ A temporal pyramid cuts every motion into ``L`` equal segments for each level
 its quarters) and computes one dependence matrix per segment, so that the
 order of the phases of a motion (reach, close, hold) is kept, which one
 global matrix discards. Marginal quantiles per segment keep what the copula
-leaves out (Sklar's theorem). First differences (velocities) can join the
+leaves out (Sklar's theorem). Lagged rank correlations (channel ``i`` now
+against channel ``j`` a fixed fraction of the segment later) keep which
+channel leads which, which a same-time dependence matrix discards. First
+differences (velocities) can join the
 positions as channels, so that the copula also holds how positions and
 velocities of different channels move together (phase relations: one limb
 rising while another one stops). :class:`DependenceFeatures` lays all of it
 out as a 2-D feature table for any scikit-learn estimator.
 """
 
-from numbers import Integral
+from numbers import Integral, Real
 
 import numpy as np
 from sklearn.base import BaseEstimator, TransformerMixin, _fit_context
@@ -26,7 +29,10 @@ from .marginals import marginal_quantiles, quantile_levels
 __all__ = [
     "DependenceFeatures",
     "check_measures",
+    "check_lags",
     "check_pyramid",
+    "lag_frames",
+    "lagged_spearman",
     "pyramid_blocks",
     "split_segments",
     "with_velocity",
@@ -100,6 +106,150 @@ def check_pyramid(pyramid):
             f"number of equal segments of each level), e.g. (1, 2, 4); got {pyramid!r}."
         )
     return tuple(int(v) for v in levels)
+
+
+def check_lags(lags):
+    """Return the lags as a tuple of distinct fractions strictly between 0 and 1.
+
+    Parameters
+    ----------
+    lags : sequence of float
+        Lags as fractions of a segment's length, e.g. ``(0.1, 0.25)``.
+
+    Returns
+    -------
+    lags : tuple of float
+
+    Examples
+    --------
+    >>> from skcopula.features import check_lags
+    >>> check_lags([0.1, 0.25])
+    (0.1, 0.25)
+    """
+    try:
+        values = tuple(lags)
+    except TypeError:
+        values = None
+    if (
+        not values
+        or any(
+            not isinstance(v, Real) or isinstance(v, bool) or not 0.0 < v < 1.0
+            for v in values
+        )
+        or len(set(values)) != len(values)
+    ):
+        raise ValueError(
+            "lags must be a non-empty sequence of distinct numbers strictly "
+            "between 0 and 1 (fractions of the segment length), e.g. (0.1, 0.25); "
+            f"got {lags!r}."
+        )
+    return tuple(float(v) for v in values)
+
+
+def lag_frames(lag, n_frames):
+    """Frame offset of a lag given as a fraction of a motion of ``n_frames``.
+
+    ``d = max(1, rint(lag * n_frames))``, rounded half to even
+    (:func:`numpy.rint`); the lagged pairs are frames ``t`` and ``t + d``
+    for ``t < n_frames - d``.
+
+    Parameters
+    ----------
+    lag : float
+        Fraction of the motion length, in (0, 1).
+    n_frames : int
+        Number of frames of the motion (or segment).
+
+    Returns
+    -------
+    d : int
+        The offset in frames, at least 1.
+
+    Raises
+    ------
+    ValueError
+        If fewer than two frames overlap (``n_frames - d < 2``).
+
+    Examples
+    --------
+    >>> from skcopula.features import lag_frames
+    >>> lag_frames(0.25, 50), lag_frames(0.01, 20)
+    (12, 1)
+    """
+    d = max(1, int(np.rint(lag * n_frames)))
+    if n_frames - d < 2:
+        raise ValueError(
+            f"lag {lag:g} is {d} frames of a motion (or pyramid segment) of "
+            f"{n_frames} frames, which leaves {n_frames - d} overlapping frames; "
+            "a lagged rank correlation needs at least 2. Use smaller lags, fewer "
+            "pyramid levels or more re-sampled points."
+        )
+    return d
+
+
+def _lagged_batch(batch, lag):
+    n, n_frames, m = batch.shape
+    d = lag_frames(lag, n_frames)
+    lead = dependence._centred_midranks(batch[:, :-d])
+    follow = dependence._centred_midranks(batch[:, d:])
+    cov = np.matmul(lead, follow.transpose(0, 2, 1))
+    # Sums of squares of centred half-integer mid-ranks: exactly 0 for a
+    # constant stretch of a channel, at least 1/2 otherwise.
+    var_lead = np.einsum("nit,nit->ni", lead, lead)
+    var_follow = np.einsum("nit,nit->ni", follow, follow)
+    constant = (var_lead <= 0)[:, :, None] | (var_follow <= 0)[:, None, :]
+    scale = np.sqrt(
+        np.where(var_lead > 0, var_lead, 1.0)[:, :, None]
+        * np.where(var_follow > 0, var_follow, 1.0)[:, None, :]
+    )
+    out = cov / scale
+    out[constant] = 0.0
+    np.clip(out, -1.0, 1.0, out=out)
+    return out
+
+
+def lagged_spearman(X, lag):
+    """Spearman's rho of every channel now against every channel later.
+
+    Entry ``[i, j]`` is Spearman's rho (mid-ranks) between channel ``i`` at
+    frames ``t`` and channel ``j`` at frames ``t + d``, over the ``T - d``
+    overlapping frames, with ``d = lag_frames(lag, T)`` (see
+    :func:`lag_frames`): a fraction of the length, so that it does not
+    change when a motion is re-timed. Positive ``[i, j]`` means that where
+    ``i`` is high, ``j`` is high ``d`` frames later (``i`` leads ``j``). The
+    matrix is not symmetric and its diagonal is each channel's rank
+    autocorrelation. A channel constant on the leading or the lagging frames
+    has 0 with every channel.
+
+    Parameters
+    ----------
+    X : array-like of shape (n_frames, n_channels) or collection of motions
+        One motion, or a 3-D array / list of 2-D motions.
+    lag : float
+        Lag as a fraction of each motion's length, in (0, 1).
+
+    Returns
+    -------
+    rho : ndarray of shape (n_channels, n_channels) or (n_motions, n_channels, n_channels)
+
+    Raises
+    ------
+    ValueError
+        If a motion is too short for the lag (fewer than two overlapping
+        frames).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.features import lagged_spearman
+    >>> t = np.arange(40.0)
+    >>> x = np.column_stack([np.sin(t / 3), np.sin((t - 4) / 3)])
+    >>> rho = lagged_spearman(x, 0.1)  # 4 frames
+    >>> print(round(float(rho[0, 1]), 6), bool(rho[1, 0] < 0.5))
+    1.0 True
+    """
+    lag = check_lags([lag])[0]
+    return dependence._apply(X, lambda batch: _lagged_batch(batch, lag))
 
 
 def _bounds(n_frames, n_segments):
@@ -215,6 +365,7 @@ def pyramid_blocks(
     n_quantiles=None,
     time_channel=False,
     velocity=False,
+    lags=None,
 ):
     """Dependence matrices and marginal quantiles of every pyramid segment.
 
@@ -238,15 +389,21 @@ def pyramid_blocks(
         Whether the first differences of the channels join them before the
         motion is cut (:func:`with_velocity`): ``2 m`` channels, positions
         first, in the dependence matrices and in the marginals.
+    lags : tuple of float or None, default=None
+        Lags as fractions of the segment length; for each, the lagged
+        Spearman matrix of every segment (:func:`lagged_spearman`, without
+        the time channel). None computes none.
 
     Returns
     -------
     blocks : list of tuple
         ``(kind, measure, level, segment, values)`` with ``kind`` either
         ``"dependence"`` (values of shape ``(n_motions, m, m)``, or ``m + 1``
-        with ``time_channel``) or
+        with ``time_channel``), ``"lagged"`` (``measure`` is the lag, values
+        ``(n_motions, m, m)``, not symmetric; after the dependence blocks of
+        their segment) or
         ``"marginal"`` (``measure`` None, values ``(n_motions, m,
-        n_quantiles)``); ``segment`` counts from 1.
+        n_quantiles)``, after all the others); ``segment`` counts from 1.
 
     Examples
     --------
@@ -267,6 +424,9 @@ def pyramid_blocks(
             for measure in measures:
                 values = dependence.dependence_matrix(timed, measure=measure)
                 blocks.append(("dependence", measure, level, s, values))
+            for lag in lags or ():
+                values = lagged_spearman(segment, lag)
+                blocks.append(("lagged", lag, level, s, values))
             if n_quantiles is not None:
                 values = marginal_quantiles(segment, n_quantiles)
                 marginal.append(("marginal", None, level, s, values))
@@ -301,6 +461,14 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         Whether the first differences of every channel join the channels
         (:func:`with_velocity`, named ``d(a)``): the dependence of positions
         and velocities, and the quantiles of the velocities.
+    lags : tuple of float or None, default=None
+        Lags as fractions (in (0, 1)) of every segment's length. For each
+        lag, all ``m * m`` entries of the lagged Spearman matrix of every
+        segment (:func:`lagged_spearman`; channel ``a`` now against channel
+        ``b`` ``d`` frames later, ``d = max(1, rint(lag * T))`` for a
+        segment of ``T`` frames), named ``rho[a->b]@lag0.1@L.s``. They keep
+        which channel leads which, and do not change when a motion is
+        re-timed. None (the default) adds none.
 
     Attributes
     ----------
@@ -320,7 +488,9 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
     Output column names (``get_feature_names_out``): ``rho[a,b]@L.s`` is
     Spearman's rho between channels ``a`` and ``b`` in segment ``s`` (from 1)
     of level ``L``; Kendall, Gini and Blomqvist use ``tau``, ``gamma``,
-    ``beta``. ``q50[a]@L.s`` is the 50 % quantile of channel ``a``. Channel
+    ``beta``. ``rho[a->b]@lag0.1@L.s`` is Spearman's rho between channel
+    ``a`` and channel ``b`` a tenth of the segment later (``lags``); per
+    segment these follow the same-time entries. ``q50[a]@L.s`` is the 50 % quantile of channel ``a``. Channel
     names are ``feature_names_in_`` or ``ch0, ch1, ...``.
 
     Examples
@@ -342,6 +512,7 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         "n_quantiles": [Interval(Integral, 1, None, closed="left")],
         "time_channel": ["boolean"],
         "velocity": ["boolean"],
+        "lags": [tuple, list, None],
     }
 
     def __init__(
@@ -353,6 +524,7 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         n_quantiles=5,
         time_channel=False,
         velocity=False,
+        lags=None,
     ):
         self.measure = measure
         self.pyramid = pyramid
@@ -360,12 +532,14 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         self.n_quantiles = n_quantiles
         self.time_channel = time_channel
         self.velocity = velocity
+        self.lags = lags
 
     def _settings(self):
         return (
             check_measures(self.measure),
             check_pyramid(self.pyramid),
             self.n_quantiles if self.marginals == "quantiles" else None,
+            None if self.lags is None else check_lags(self.lags),
         )
 
     @_fit_context(prefer_skip_nested_validation=True)
@@ -383,14 +557,21 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         -------
         self : DependenceFeatures
         """
-        measures, pyramid, n_quantiles = self._settings()
+        measures, pyramid, n_quantiles, lags = self._settings()
         motions = validate_motions(self, X, reset=True)
         if self.velocity:
             motions = with_velocity(motions)
         split_segments(motions, max(pyramid))  # fail early on short motions
+        if lags is not None:  # and on motions too short for the largest lag
+            for length in np.unique(motion_lengths(motions)):
+                for level in pyramid:
+                    segment = int(np.diff(_bounds(int(length), level)).min())
+                    lag_frames(max(lags), segment)
         m = self.n_features_in_ * (2 if self.velocity else 1)
         md = m + 1 if self.time_channel else m
         per_segment = len(measures) * md * (md - 1) // 2
+        if lags is not None:
+            per_segment += len(lags) * m * m
         if n_quantiles is not None:
             per_segment += m * n_quantiles
         self.n_features_out_ = per_segment * sum(pyramid)
@@ -409,7 +590,7 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         features : ndarray of shape (n_motions, n_features_out_)
         """
         check_is_fitted(self)
-        measures, pyramid, n_quantiles = self._settings()
+        measures, pyramid, n_quantiles, lags = self._settings()
         motions = validate_motions(self, X, reset=False)
         m = self.n_features_in_ * (2 if self.velocity else 1)
         md = m + (1 if self.time_channel else 0)
@@ -422,9 +603,12 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
             n_quantiles=n_quantiles,
             time_channel=self.time_channel,
             velocity=self.velocity,
+            lags=lags,
         ):
             if kind == "dependence":
                 columns.append(values[:, iu[0], iu[1]])
+            elif kind == "lagged":
+                columns.append(values.reshape(values.shape[0], -1))
             else:
                 columns.append(values.reshape(values.shape[0], -1))
         return np.concatenate(columns, axis=1)
@@ -442,7 +626,7 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
         names : ndarray of str of shape (n_features_out_,)
         """
         check_is_fitted(self)
-        measures, pyramid, n_quantiles = self._settings()
+        measures, pyramid, n_quantiles, lags = self._settings()
         if input_features is None:
             input_features = getattr(self, "feature_names_in_", None)
         if input_features is None:
@@ -470,6 +654,12 @@ class DependenceFeatures(TransformerMixin, BaseEstimator):
                     names.extend(
                         f"{symbol}[{dep_channels[a]},{dep_channels[b]}]{tag}"
                         for a, b in zip(*iu, strict=True)
+                    )
+                for lag in lags or ():
+                    names.extend(
+                        f"rho[{a}->{b}]@lag{lag:g}{tag}"
+                        for a in channels
+                        for b in channels
                     )
                 if n_quantiles is not None:
                     marginal.extend(
