@@ -12,6 +12,8 @@ from sklearn.pipeline import make_pipeline
 from skcopula.features import (
     DependenceFeatures,
     check_pyramid,
+    lag_frames,
+    lagged_spearman,
     pyramid_blocks,
     split_segments,
     with_velocity,
@@ -208,3 +210,113 @@ def test_features_velocity_rejects_non_boolean():
     """velocity must be a boolean."""
     with pytest.raises(ValueError, match="'velocity' parameter"):
         DependenceFeatures(velocity="yes").fit(np.zeros((2, 5, 2)))
+
+
+def test_lag_frames_rounds_half_to_even():
+    """The lag offset is max(1, round(lag * T)), Python's half-to-even rounding."""
+    for lag, T in [(0.25, 50), (0.1, 30), (0.1, 45), (0.01, 20), (0.3, 51)]:
+        assert lag_frames(lag, T) == max(1, round(lag * T))
+    assert lag_frames(0.25, 50) == 12  # 12.5 rounds to the even 12
+
+
+def test_lag_frames_rejects_too_few_overlapping_frames():
+    """A lag leaving fewer than two overlapping frames is a clear error."""
+    with pytest.raises(ValueError, match="at least 2"):
+        lag_frames(0.5, 3)
+
+
+def test_lagged_spearman_matches_scipy():
+    """Entry [i, j] is spearmanr(x[:-d, i], x[d:, j]), any lengths, with ties."""
+    rng = np.random.default_rng(0)
+    X = [rng.integers(0, 5, size=(T, 3)).astype(float) for T in (17, 30, 30, 41)]
+    for lag in (0.1, 0.25):
+        rho = lagged_spearman(X, lag)
+        assert rho.shape == (4, 3, 3)
+        for k, x in enumerate(X):
+            d = max(1, round(lag * len(x)))
+            for i in range(3):
+                for j in range(3):
+                    ref = spearmanr(x[:-d, i], x[d:, j])[0]
+                    np.testing.assert_allclose(rho[k, i, j], ref, atol=1e-12)
+
+
+def test_lagged_spearman_tells_leader_from_follower():
+    """A channel that repeats another one d frames later gives rho 1 one way only."""
+    t = np.arange(60.0)
+    x = np.column_stack([np.sin(t / 4), np.sin((t - 6) / 4)])
+    rho = lagged_spearman(x, 0.1)  # 6 frames
+    np.testing.assert_allclose(rho[0, 1], 1.0)
+    assert rho[1, 0] < 0.5
+
+
+def test_lagged_spearman_constant_channel_is_zero():
+    """A channel constant on the leading or lagging frames has 0, never NaN."""
+    rng = np.random.default_rng(0)
+    x = rng.normal(size=(20, 3))
+    x[:, 1] = 2.0
+    rho = lagged_spearman(x, 0.2)
+    assert np.all(np.isfinite(rho))
+    np.testing.assert_array_equal(rho[1], 0.0)
+    np.testing.assert_array_equal(rho[:, 1], 0.0)
+
+
+def test_lagged_spearman_invariant_to_monotone_transform():
+    """Rank-based: a strictly increasing map of a channel changes nothing."""
+    rng = np.random.default_rng(1)
+    x = rng.normal(size=(40, 2))
+    y = x.copy()
+    y[:, 0] = np.exp(3 * y[:, 0])
+    np.testing.assert_allclose(lagged_spearman(y, 0.1), lagged_spearman(x, 0.1))
+
+
+def test_features_lags_none_is_unchanged():
+    """lags=None gives the same columns and names as before the option."""
+    X = _motions(np.random.default_rng(0))
+    a = DependenceFeatures(pyramid=(1, 2), time_channel=True).fit(X)
+    b = DependenceFeatures(pyramid=(1, 2), time_channel=True, lags=None).fit(X)
+    np.testing.assert_array_equal(a.transform(X), b.transform(X))
+    assert a.transform(X).shape == (6, 18)
+    assert list(a.get_feature_names_out()) == list(b.get_feature_names_out())
+
+
+def test_features_lags_names_shapes_and_values():
+    """m*m lagged entries per lag and segment, named a->b, equal to scipy."""
+    rng = np.random.default_rng(2)
+    X = _motions(rng, n=4, T=40, m=3)
+    f = DependenceFeatures(pyramid=(1, 2), lags=(0.1, 0.25), marginals="quantiles")
+    out = f.fit(X).transform(X)
+    names = list(f.get_feature_names_out())
+    per_segment = 3 + 2 * 9 + 3 * 5
+    assert out.shape == (4, 3 * per_segment) == (4, f.n_features_out_)
+    assert len(names) == out.shape[1]
+    assert names[3:6] == [
+        "rho[ch0->ch0]@lag0.1@1.1",
+        "rho[ch0->ch1]@lag0.1@1.1",
+        "rho[ch0->ch2]@lag0.1@1.1",
+    ]
+    segment = X[2, 20:40]  # second half: 20 frames, lag 0.25 -> 5 frames
+    col = names.index("rho[ch2->ch0]@lag0.25@2.2")
+    ref = spearmanr(segment[:-5, 2], segment[5:, 0])[0]
+    np.testing.assert_allclose(out[2, col], ref, atol=1e-12)
+
+
+@pytest.mark.parametrize("lags", [(0.0,), (1.0,), (0.1, 0.1), (), (-0.2,), (True,)])
+def test_features_lags_reject_bad_values(lags):
+    """lags outside (0, 1), repeated or empty is a ValueError naming lags."""
+    X = _motions(np.random.default_rng(0))
+    with pytest.raises(ValueError, match="lags must be"):
+        DependenceFeatures(lags=lags).fit(X)
+
+
+def test_features_lags_reject_non_sequence():
+    """A bare number for lags is rejected by the parameter constraints."""
+    X = _motions(np.random.default_rng(0))
+    with pytest.raises(ValueError, match="'lags' parameter"):
+        DependenceFeatures(lags=0.1).fit(X)
+
+
+def test_features_lags_reject_short_motions_at_fit():
+    """fit fails early when a pyramid segment is too short for the largest lag."""
+    X = _motions(np.random.default_rng(0), T=8)
+    with pytest.raises(ValueError, match="overlapping frames"):
+        DependenceFeatures(pyramid=(1, 4), lags=(0.5,)).fit(X)

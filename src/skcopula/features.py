@@ -29,10 +29,7 @@ from .marginals import marginal_quantiles, quantile_levels
 __all__ = [
     "DependenceFeatures",
     "check_measures",
-    "check_lags",
     "check_pyramid",
-    "lag_frames",
-    "lagged_spearman",
     "pyramid_blocks",
     "split_segments",
     "with_velocity",
