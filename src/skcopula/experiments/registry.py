@@ -308,6 +308,28 @@ def _ec_velocity_ridge(random_state=None):
     )
 
 
+def _ec_lagged_ridge(random_state=None):
+    """EC-velocity-ridge plus lead-lag rank correlations at 10% and 25%."""
+    import numpy as np
+    from sklearn.linear_model import RidgeClassifierCV
+    from sklearn.preprocessing import StandardScaler
+
+    from ..features import DependenceFeatures
+
+    return make_pipeline(
+        LowPassResampler(cutoff=None),
+        DependenceFeatures(
+            marginals="quantiles",
+            n_quantiles=3,
+            time_channel=True,
+            velocity=True,
+            lags=(0.1, 0.25),
+        ),
+        StandardScaler(),
+        RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
+    )
+
+
 #: The copula-classifier variants beyond the paper. A pyramid level ``L``
 #: needs at least ``2 L`` re-sampled points; smaller ``k`` are reported as
 #: failed cells.
@@ -369,6 +391,12 @@ _BUILTIN_METHODS = [
         _ec_velocity_ridge,
         False,
         "Copula of positions and velocities (one level) in a ridge classifier",
+    ),
+    (
+        "EC-lagged-ridge",
+        _ec_lagged_ridge,
+        False,
+        "EC-velocity-ridge plus lagged (lead-lag) Spearman's rho at 10% and 25%",
     ),
 ]
 
