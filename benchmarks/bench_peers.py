@@ -135,10 +135,16 @@ class MiniRocketOnMotions(ClassifierMixin, BaseEstimator):
             return self.model_.predict(self._array(X))
 
 
-def _baseline(name):
-    from skcopula.experiments.registry import make_method
+#: The baselines run at the paper's number of re-sampled points (fixed in
+#: advance, not chosen on the folds); with every frame they are far weaker.
+BASELINE_N_POINTS = 15
 
-    return make_method(name, random_state=0)
+
+def _baseline(name):
+    from skcopula.experiments.registry import N_POINTS_PARAM, make_method
+
+    pipe = make_method(name, random_state=0)
+    return pipe.set_params(**{N_POINTS_PARAM: BASELINE_N_POINTS})
 
 
 METHODS = {
@@ -148,6 +154,7 @@ METHODS = {
         pyramid=(1, 2, 4), marginals="quantiles", n_quantiles=3
     ),
     "EC pyramid+marginals+trend": lambda: _ec(**BEST),
+    "EC best @15 points": lambda: _ec(n_points=15, **BEST),
     "EC best @64 points": lambda: _ec(n_points=64, **BEST),
     "EC best @64 unfiltered": lambda: _ec(n_points=64, cutoff=None, **BEST),
     "EC pyramid log-Euclidean": lambda: _ec(pyramid=(1, 2, 4), metric="log_euclidean"),
