@@ -28,8 +28,11 @@ from .marginals import marginal_quantiles, quantile_levels
 
 __all__ = [
     "DependenceFeatures",
+    "check_lags",
     "check_measures",
     "check_pyramid",
+    "lag_frames",
+    "lagged_spearman",
     "pyramid_blocks",
     "split_segments",
     "with_velocity",
