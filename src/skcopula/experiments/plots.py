@@ -40,6 +40,35 @@ def _per_method(results, column):
         )
 
 
+_MARKERS = "osD^v<>ph*"
+
+
+def _method_lines(results, column):
+    """Per method: (method, ks, mean, std, style), styles distinct for 20 lines.
+
+    Colours come from ``tab10`` (``tab20`` beyond ten methods) and markers
+    cycle, so no two methods share both colour and marker.
+    """
+    from matplotlib import colormaps
+
+    lines = list(_per_method(results, column))
+    cmap = colormaps["tab10" if len(lines) <= 10 else "tab20"]
+    for i, (method, ks, mean, std) in enumerate(lines):
+        style = {"color": cmap(i % cmap.N), "marker": _MARKERS[i % len(_MARKERS)]}
+        yield method, ks, mean, std, style
+
+
+def _finish(fig, ax, n_lines, title):
+    """Legend beside the axes when there are many lines; title."""
+    if n_lines > 5:
+        ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize="small")
+        fig.set_size_inches(8.5, 4.5)
+    else:
+        ax.legend()
+    if title:
+        ax.set_title(title)
+
+
 def plot_rates(results, *, title=None):
     """Recognition rate vs number of re-sampled points, one line per method.
 
@@ -66,22 +95,23 @@ def plot_rates(results, *, title=None):
     """
     fig = _figure(figsize=(6, 4), layout="constrained")
     ax = fig.add_subplot()
-    for method, ks, mean, std in _per_method(results, "rate"):
-        (line,) = ax.plot(ks, 100 * mean, marker="o", label=method)
-        ax.fill_between(
-            ks,
-            100 * (mean - std),
-            100 * (mean + std),
-            alpha=0.15,
-            color=line.get_color(),
-        )
+    lines = list(_method_lines(results, "rate"))
+    for method, ks, mean, std, style in lines:
+        ax.plot(ks, 100 * mean, label=method, **style)
+        if len(lines) <= 5:  # more bands hide the lines
+            ax.fill_between(
+                ks,
+                100 * (mean - std),
+                100 * (mean + std),
+                alpha=0.15,
+                lw=0,
+                color=style["color"],
+            )
     ax.set_xlabel("re-sampled points k")
     ax.set_ylabel("recognition rate (%)")
     ax.set_ylim(0, 100)
     ax.grid(alpha=0.3)
-    ax.legend()
-    if title:
-        ax.set_title(title)
+    _finish(fig, ax, len(lines), title)
     return fig
 
 
@@ -109,15 +139,14 @@ def plot_fit_times(results, *, title=None):
     """
     fig = _figure(figsize=(6, 4), layout="constrained")
     ax = fig.add_subplot()
-    for method, ks, mean, _ in _per_method(results, "fit_s"):
-        ax.plot(ks, mean, marker="o", label=method)
+    lines = list(_method_lines(results, "fit_s"))
+    for method, ks, mean, _, style in lines:
+        ax.plot(ks, mean, label=method, **style)
     ax.set_xlabel("re-sampled points k")
     ax.set_ylabel("modelling time per fold (s)")
     ax.set_yscale("log")
     ax.grid(alpha=0.3, which="both")
-    ax.legend()
-    if title:
-        ax.set_title(title)
+    _finish(fig, ax, len(lines), title)
     return fig
 
 
