@@ -14,9 +14,10 @@ import skcopula
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 API_PAGE = DOCS / "api.rst"
 
-# The command line and the experiment scripts behind it are not held to the
-# library's docstring rules; their entry points are still on the API page.
-_NOT_API = ("skcopula.__main__", "skcopula.experiments")
+# The experiments package is checked through its package-level names (the
+# ones on the API page); its submodules (command line, runner, plots, tables,
+# registry) are implementation and not walked separately.
+_NOT_API = ("skcopula.__main__", "skcopula.experiments.")
 
 
 def _public_modules():

@@ -96,7 +96,10 @@ def make_cv(protocol, *, n_splits=10, random_state=None):
 class BenchmarkResult:
     """Everything a benchmark run measured.
 
-    Attributes
+    Returned by :func:`run_benchmark`; its fields are also its constructor's
+    parameters.
+
+    Parameters
     ----------
     results : DataFrame
         One row per method, k, repeat and fold: ``method``, ``k``, ``repeat``,
@@ -119,6 +122,18 @@ class BenchmarkResult:
         ``n_motions``, ``n_classes``, ``n_splits``, ``repeats``, ``n_points``
         and ``failures``: a list of ``(method, k, error)`` of the cells whose
         cross-validation raised (their rows have NaN rates and times).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.experiments.runner import run_benchmark
+    >>> rng = np.random.default_rng(1)
+    >>> X = [rng.normal(size=(40, 3)) for _ in range(12)]
+    >>> X = [x + i % 2 * x[:, [1, 0, 2]] for i, x in enumerate(X)]
+    >>> result = run_benchmark(X, np.arange(12) % 2, methods=["EC"], n_points=[8],
+    ...                        n_splits=3)
+    >>> sorted(result.results.columns)[:4], result.best_method
+    (['fit_s', 'fold', 'k', 'method'], 'EC')
     """
 
     results: pd.DataFrame
