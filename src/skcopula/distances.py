@@ -9,23 +9,11 @@ import math
 
 import numpy as np
 
-from .riemann import log_euclidean_distances, riemann_distances
+from .riemann import _as_stack, log_euclidean_distances, riemann_distances
 
 __all__ = ["dependence_distances", "template_thresholds", "tnorm_distances"]
 
 _CHUNK_ENTRIES = 4_000_000  # bound on the temporary (chunk, n_templates, m*m)
-
-
-def _as_stack(M, name):
-    M = np.asarray(M, dtype=np.float64)
-    if M.ndim == 2:
-        M = M[np.newaxis]
-    if M.ndim != 3 or M.shape[1] != M.shape[2]:
-        raise ValueError(
-            f"{name} must be a square matrix or a stack of square matrices "
-            f"(n, m, m); got shape {M.shape}."
-        )
-    return M
 
 
 def tnorm_distances(U, P, t=2.0):
@@ -61,8 +49,8 @@ def tnorm_distances(U, P, t=2.0):
     >>> tnorm_distances(U, P, t=np.inf)
     array([[0.5]])
     """
-    U = _as_stack(U, "U")
-    P = _as_stack(P, "P")
+    U = _as_stack(U, "U", finite=False)
+    P = _as_stack(P, "P", finite=False)
     if U.shape[1] != P.shape[1]:
         raise ValueError(
             f"U holds {U.shape[1]}x{U.shape[1]} matrices but P holds "
@@ -109,7 +97,7 @@ def template_thresholds(P, alpha):
     >>> template_thresholds(np.array([[1.0, -0.4], [-0.4, 1.0]]), alpha=10)
     array([0.28])
     """
-    P = _as_stack(P, "P")
+    P = _as_stack(P, "P", finite=False)
     if not alpha > 0:
         raise ValueError(f"alpha must be positive; got {alpha!r}.")
     return np.abs(P).sum(axis=(1, 2)) / alpha

@@ -34,7 +34,11 @@ EIGEN_FLOOR = 1e-8
 """Least eigenvalue kept before a matrix logarithm or inverse square root."""
 
 
-def _as_stack(M, name):
+def _as_stack(M, name, *, finite=True):
+    """``M`` as a float stack ``(n, m, m)`` of square matrices.
+
+    With ``finite``, NaN and infinity are refused as well.
+    """
     M = np.asarray(M, dtype=np.float64)
     if M.ndim == 2:
         M = M[np.newaxis]
@@ -43,7 +47,7 @@ def _as_stack(M, name):
             f"{name} must be a square matrix or a stack of square matrices "
             f"(n, m, m); got shape {M.shape}."
         )
-    if not np.isfinite(M).all():
+    if finite and not np.isfinite(M).all():
         raise ValueError(f"{name} contains NaN or infinity.")
     return M
 
