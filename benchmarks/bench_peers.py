@@ -28,13 +28,11 @@ from pathlib import Path
 
 import numpy as np
 from sklearn.base import BaseEstimator, ClassifierMixin
-from sklearn.linear_model import RidgeClassifierCV
 from sklearn.neighbors import KNeighborsClassifier
 from sklearn.pipeline import make_pipeline
-from sklearn.preprocessing import FunctionTransformer, StandardScaler
+from sklearn.preprocessing import FunctionTransformer
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
-from skcopula.features import DependenceFeatures
 from skcopula.model_selection import InvertedStratifiedKFold
 from skcopula.preprocessing import resample
 
@@ -57,41 +55,11 @@ def _ec(n_points=None, cutoff=0.2, **params):
     )
 
 
-def _features_ridge():
-    return make_pipeline(
-        LowPassResampler(),
-        DependenceFeatures(
-            pyramid=(1, 2, 4), marginals="quantiles", n_quantiles=3, time_channel=True
-        ),
-        StandardScaler(),
-        RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
-    )
+def _registered(name):
+    """A method of the benchmark registry, as ``skcopula benchmark`` runs it."""
+    from skcopula.experiments.registry import make_method
 
-
-def _features_ridge_velocity():
-    return make_pipeline(
-        LowPassResampler(cutoff=None),
-        DependenceFeatures(
-            marginals="quantiles", n_quantiles=3, time_channel=True, velocity=True
-        ),
-        StandardScaler(),
-        RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
-    )
-
-
-def _features_ridge_lagged():
-    return make_pipeline(
-        LowPassResampler(cutoff=None),
-        DependenceFeatures(
-            marginals="quantiles",
-            n_quantiles=3,
-            time_channel=True,
-            velocity=True,
-            lags=(0.1, 0.25),
-        ),
-        StandardScaler(),
-        RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
-    )
+    return make_method(name, random_state=0)
 
 
 def _znormalised(X, n_points=64):
@@ -141,10 +109,9 @@ BASELINE_N_POINTS = 15
 
 
 def _baseline(name):
-    from skcopula.experiments.registry import N_POINTS_PARAM, make_method
+    from skcopula.experiments.registry import N_POINTS_PARAM
 
-    pipe = make_method(name, random_state=0)
-    return pipe.set_params(**{N_POINTS_PARAM: BASELINE_N_POINTS})
+    return _registered(name).set_params(**{N_POINTS_PARAM: BASELINE_N_POINTS})
 
 
 METHODS = {
@@ -161,9 +128,9 @@ METHODS = {
     "EC best+velocity @64 unfiltered": lambda: _ec(
         n_points=64, cutoff=None, velocity=True, **BEST
     ),
-    "features+ridge": _features_ridge,
-    "features+velocity+ridge": _features_ridge_velocity,
-    "features+velocity+lagged+ridge": _features_ridge_lagged,
+    "features+ridge": lambda: _registered("EC-features-ridge"),
+    "features+velocity+ridge": lambda: _registered("EC-velocity-ridge"),
+    "features+velocity+lagged+ridge": lambda: _registered("EC-lagged-ridge"),
     "TC": lambda: _baseline("TC"),
     "GMM": lambda: _baseline("GMM"),
     "HMM": lambda: _baseline("HMM"),

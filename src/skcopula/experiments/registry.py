@@ -274,60 +274,28 @@ def _ec_variant(**params):
     return factory
 
 
-def _ec_features_ridge(random_state=None):
-    """Dependence features of the best variant, then a ridge classifier."""
-    import numpy as np
-    from sklearn.linear_model import RidgeClassifierCV
-    from sklearn.preprocessing import StandardScaler
+def _ridge_on_features(*, cutoff=0.2, **feature_params):
+    """A factory: dependence features, standardised, then a ridge classifier.
 
-    from ..features import DependenceFeatures
+    ``cutoff`` is the low-pass filter's; ``feature_params`` go to
+    :class:`~skcopula.DependenceFeatures`.
+    """
 
-    return make_pipeline(
-        LowPassResampler(),
-        DependenceFeatures(**_MARGINALS, time_channel=True),
-        StandardScaler(),
-        RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
-    )
+    def factory(random_state=None):
+        import numpy as np
+        from sklearn.linear_model import RidgeClassifierCV
+        from sklearn.preprocessing import StandardScaler
 
+        from ..features import DependenceFeatures
 
-def _ec_velocity_ridge(random_state=None):
-    """Whole-motion copula of positions and velocities, then a ridge classifier."""
-    import numpy as np
-    from sklearn.linear_model import RidgeClassifierCV
-    from sklearn.preprocessing import StandardScaler
+        return make_pipeline(
+            LowPassResampler(cutoff=cutoff),
+            DependenceFeatures(**feature_params),
+            StandardScaler(),
+            RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
+        )
 
-    from ..features import DependenceFeatures
-
-    return make_pipeline(
-        LowPassResampler(cutoff=None),
-        DependenceFeatures(
-            marginals="quantiles", n_quantiles=3, time_channel=True, velocity=True
-        ),
-        StandardScaler(),
-        RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
-    )
-
-
-def _ec_lagged_ridge(random_state=None):
-    """EC-velocity-ridge plus lead-lag rank correlations at 10% and 25%."""
-    import numpy as np
-    from sklearn.linear_model import RidgeClassifierCV
-    from sklearn.preprocessing import StandardScaler
-
-    from ..features import DependenceFeatures
-
-    return make_pipeline(
-        LowPassResampler(cutoff=None),
-        DependenceFeatures(
-            marginals="quantiles",
-            n_quantiles=3,
-            time_channel=True,
-            velocity=True,
-            lags=(0.1, 0.25),
-        ),
-        StandardScaler(),
-        RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
-    )
+    return factory
 
 
 #: The copula-classifier variants beyond the paper. A pyramid level ``L``
@@ -335,6 +303,14 @@ def _ec_lagged_ridge(random_state=None):
 #: failed cells.
 _PYRAMID = {"pyramid": (1, 2, 4)}
 _MARGINALS = {**_PYRAMID, "marginals": "quantiles", "n_quantiles": 3}
+#: One whole-motion level: the copula of positions and velocities, marginal
+#: quantiles and every channel's trend (the ridge variants' features).
+_VELOCITY = {
+    "marginals": "quantiles",
+    "n_quantiles": 3,
+    "time_channel": True,
+    "velocity": True,
+}
 
 #: The methods registered when the package is imported: ``(name, factory,
 #: paper, description)``. New variants of the copula classifier go here.
@@ -382,19 +358,19 @@ _BUILTIN_METHODS = [
     ),
     (
         "EC-features-ridge",
-        _ec_features_ridge,
+        _ridge_on_features(**_MARGINALS, time_channel=True),
         False,
         "EC-trend's features (DependenceFeatures) in a ridge classifier",
     ),
     (
         "EC-velocity-ridge",
-        _ec_velocity_ridge,
+        _ridge_on_features(cutoff=None, **_VELOCITY),
         False,
         "Copula of positions and velocities (one level) in a ridge classifier",
     ),
     (
         "EC-lagged-ridge",
-        _ec_lagged_ridge,
+        _ridge_on_features(cutoff=None, **_VELOCITY, lags=(0.1, 0.25)),
         False,
         "EC-velocity-ridge plus lagged (lead-lag) Spearman's rho at 10% and 25%",
     ),
