@@ -318,3 +318,52 @@ def test_recognizer_quantiles_equal_marginal_quantiles():
     V = np.round(rng.normal(size=(4, 17, 3)), 1)  # with ties
     for q in (1, 3, 5):
         np.testing.assert_allclose(_quantiles(V, q), marginal_quantiles(V, q))
+
+
+@pytest.fixture(scope="module")
+def open_set_and_many():
+    """A model with rejection, fitted on few motions, and 200 equal-length motions."""
+    X, y = _data(n_classes=3, per_class=5, n_channels=21, lengths=(300, 300))
+    model = CopulaRecognizer(reject_rate=0.05).fit(np.stack(X), y)
+    rng = np.random.default_rng(1)
+    many = np.stack([_motion(rng, k % 3, 300, 21) for k in range(200)])
+    return model, many
+
+
+@pytest.mark.parametrize(
+    "method", ["predict", "decision_function", "predict_proba", "unknown_score"]
+)
+def test_recognizer_predict_memory_within_input_size(
+    open_set_and_many, method, monkeypatch
+):
+    """Every predict method holds one batch at a time, not the input's features."""
+    import tracemalloc
+
+    from skcopula import recognizer
+
+    model, X = open_set_and_many
+    monkeypatch.setattr(recognizer, "_BATCH_BYTES", 2**20, raising=False)
+    getattr(model, method)(X[:2])  # first-call caches outside the measure
+    tracemalloc.start()
+    try:
+        before = tracemalloc.get_traced_memory()[0]
+        getattr(model, method)(X)
+        peak = tracemalloc.get_traced_memory()[1] - before
+    finally:
+        tracemalloc.stop()
+    assert peak < 0.5 * X.nbytes, (method, peak / X.nbytes)
+
+
+def test_recognizer_batches_change_no_decision(open_set_and_many, monkeypatch):
+    """Decisions are bit-identical in one batch, many batches and one by one."""
+    from skcopula import recognizer
+
+    model, X = open_set_and_many
+    monkeypatch.setattr(recognizer, "_BATCH_BYTES", 2**40, raising=False)
+    whole = model.decision_function(X)
+    proba = model.predict_proba(X)
+    alone = np.concatenate([model.decision_function(X[i : i + 1]) for i in (0, 77)])
+    monkeypatch.setattr(recognizer, "_BATCH_BYTES", 2**20)
+    assert np.array_equal(model.decision_function(X), whole)
+    assert np.array_equal(model.predict_proba(X), proba)
+    assert np.array_equal(alone, whole[[0, 77]])

@@ -48,6 +48,7 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 from scipy.special import log_softmax, softmax
 from scipy.stats import rankdata
+from sklearn import get_config
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
 from sklearn.pipeline import Pipeline
 from sklearn.preprocessing import LabelEncoder
@@ -87,6 +88,25 @@ N_SEGMENT_QUANTILES = 3
 DEFAULT_ALPHAS = tuple(float(a) for a in np.logspace(-2, 4, 13))
 #: Motions per batch when features are computed (bounds the memory).
 _BATCH = 256
+#: Working memory of one batch (bytes): the feature table of a batch and the
+#: temporaries of its views are about ``_BATCH_COPIES`` tables of its size
+#: (measured with tracemalloc), which must fit in ``_BATCH_BYTES``.
+_BATCH_BYTES = 16 * 2**20
+_BATCH_COPIES = 8
+
+
+def _batches(n_motions, n_features):
+    """Slices of consecutive motions whose features fit in one batch.
+
+    At most ``_BATCH`` motions, fewer when ``_BATCH_COPIES`` feature tables
+    of the batch would exceed ``_BATCH_BYTES`` (or scikit-learn's
+    ``working_memory``, :func:`sklearn.set_config`), at least one. Every
+    motion's features depend on that motion alone, so the batches change no
+    value.
+    """
+    budget = min(_BATCH_BYTES, get_config()["working_memory"] * 2**20)
+    step = max(1, min(_BATCH, budget // (8 * _BATCH_COPIES * max(1, n_features))))
+    return [slice(s, min(s + step, n_motions)) for s in range(0, n_motions, step)]
 
 
 def _quantiles(V, n_quantiles):
@@ -257,8 +277,8 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
 
     def _unscaled(self, Z):
         out = np.empty((len(Z), self.n_features_out_))
-        for start in range(0, len(Z), _BATCH):
-            out[start : start + _BATCH] = self._raw(Z[start : start + _BATCH])
+        for batch in _batches(len(Z), self.n_features_out_):
+            out[batch] = self._raw(Z[batch])
         return out
 
     def fit_transform(self, Z, y=None):
@@ -631,9 +651,14 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     the ridge temperature is 1 (its targets are +-1) and the template
     temperature is the median squared distance between templates.
 
-    The features are computed in batches of 256 motions, so memory grows
-    with the feature table (``n_motions x n_features_out`` floats), not with
-    the frames. ``sample_weight`` is not supported. With two classes
+    The features are computed in batches of at most 256 motions and about
+    16 MiB of working memory. ``predict``, ``decision_function``,
+    ``predict_proba`` and ``unknown_score`` run the whole pipeline batch by
+    batch (and the vote motion by motion), so their extra memory is about
+    one batch's whatever the number of motions (below the input's size from
+    a few hundred motions of 300 x 21 on), and the decision of a motion does
+    not depend on the motions predicted with it, bit for bit. ``fit`` holds
+    the feature table (``n_motions x n_features_out`` floats). ``sample_weight`` is not supported. With two classes
     ``decision_function`` has one column (positive for ``classes_[1]``), as
     in scikit-learn.
 
@@ -815,9 +840,24 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         return np.where(vote.held_out_, scores, np.inf)
 
     def _decision(self, X):
+        """Pooled decisions ``(n, n_classes)``, computed batch by batch.
+
+        Re-sampling and views run on one batch of motions at a time
+        (:func:`_batches`) and the vote on one motion at a time, so neither a
+        re-sampled copy of the input nor the feature table of all motions is
+        held, and the decision of a motion does not depend on the motions
+        predicted with it, bit for bit (the rounding of a matrix product
+        depends on its number of rows).
+        """
         check_is_fitted(self, "pipeline_")
         motions = validate_motions(self, X, reset=False)
-        return self.pipeline_.decision_function(motions)
+        resample, views, vote = (step for _, step in self.pipeline_.steps)
+        out = np.empty((len(motions), len(self.classes_)))
+        for batch in _batches(len(motions), views.n_features_out_):
+            F = views.transform(resample.transform(motions[batch]))
+            for i in range(len(F)):
+                out[batch.start + i] = vote.decision_function(F[i : i + 1])[0]
+        return out
 
     def decision_function(self, X):
         """Pooled decision of the experts, one column per class.
