@@ -331,3 +331,39 @@ def test_large_t_distances_do_not_underflow_to_equal_rows():
     inf = CopulaTemplateClassifier(t=np.inf).fit(X, y)
     np.testing.assert_allclose(D, inf.transform(X), rtol=1e-4)
     assert abs(big.score(X, y) - inf.score(X, y)) < 0.02
+
+
+def _traced_peak(func):
+    import tracemalloc
+
+    tracemalloc.start()
+    try:
+        before = tracemalloc.get_traced_memory()[0]
+        func()
+        return tracemalloc.get_traced_memory()[1] - before
+    finally:
+        tracemalloc.stop()
+
+
+def test_classifier_predict_memory_within_input_size_many_channels(monkeypatch):
+    """With as many channels as frames, predict holds one block of matrices."""
+    from skcopula import classification
+
+    rng = np.random.default_rng(0)
+    X = rng.normal(size=(400, 40, 40))  # the matrices are as large as X
+    clf = CopulaTemplateClassifier().fit(X[:20], np.arange(20) % 2)
+    monkeypatch.setattr(classification, "_BLOCK_BYTES", 2**18, raising=False)
+    clf.predict(X[:2])
+    assert _traced_peak(lambda: clf.predict(X)) < 0.5 * X.nbytes
+
+
+def test_classifier_blocks_change_no_distance(monkeypatch):
+    """Distances are bit-identical in one block and in blocks of a few motions."""
+    from skcopula import classification
+
+    rng = np.random.default_rng(1)
+    X = rng.normal(size=(50, 30, 6))
+    clf = CopulaTemplateClassifier(measure="kendall", t=1.5).fit(X, np.arange(50) % 3)
+    whole = clf.transform(X)
+    monkeypatch.setattr(classification, "_BLOCK_BYTES", 8 * 36 * 7)
+    assert np.array_equal(clf.transform(X), whole)

@@ -456,3 +456,24 @@ def test_blomqvist_matrix_adjacent_middle_values():
     assert np.median(motion[:, 0]) in (a, b)  # the float median hits a frame
     # Every frame is off both medians: two concordant, two discordant.
     assert blomqvist_matrix(motion)[0, 1] == 0.0
+
+
+def test_normalised_gram_memory_within_result_size():
+    """The constant-channel rule divides in place: no second or third copy."""
+    import tracemalloc
+
+    from skcopula.dependence import spearman_matrix
+
+    rng = np.random.default_rng(0)
+    X = rng.normal(size=(300, 50, 60))
+    X[3, :, 5] = 1.0  # a constant channel takes the rule's other branch
+    spearman_matrix(X[:2])
+    tracemalloc.start()
+    try:
+        before = tracemalloc.get_traced_memory()[0]
+        rho = spearman_matrix(X)
+        peak = tracemalloc.get_traced_memory()[1] - before
+    finally:
+        tracemalloc.stop()
+    assert peak < 1.75 * rho.nbytes  # the result and the ranks' chunks
+    assert np.all(rho[3, 5, np.arange(60) != 5] == 0.0) and rho[3, 5, 5] == 1.0

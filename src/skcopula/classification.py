@@ -35,6 +35,10 @@ from .templates import (
 
 __all__ = ["CopulaTemplateClassifier"]
 
+#: Largest size (bytes) of the dependence matrices of one block of motions in
+#: predict (64 MiB: 19k motions of 21 channels, 93 of 300).
+_BLOCK_BYTES = 64 * 2**20
+
 
 class CopulaTemplateClassifier(
     MotionInputMixin, TemplateClassifierMixin, BaseEstimator
@@ -195,8 +199,26 @@ class CopulaTemplateClassifier(
         return self
 
     def _distances(self, X):
+        """Distances to the templates, the matrices a block of motions at a time.
+
+        A block's matrices take at most ``_BLOCK_BYTES`` (one motion at
+        least), so predict never holds the matrices of all motions (as large
+        as the input when there are as many channels as frames); every
+        distance depends on its own motion only, so the blocks change no value.
+        """
         check_is_fitted(self)
-        return tnorm_distances(self._matrices(X, reset=False), self.templates_, self.t_)
+        motions = validate_motions(self, X, reset=False)
+        m = self.templates_.shape[1]
+        step = max(1, _BLOCK_BYTES // (8 * m * m))
+        out = np.empty((len(motions), len(self.templates_)))
+        for start in range(0, len(motions), step):
+            part = map_chunks(
+                lambda chunk: _dependence_validated(chunk, self.measure_),
+                motions[start : start + step],
+                self.n_jobs,
+            )
+            out[start : start + step] = tnorm_distances(part, self.templates_, self.t_)
+        return out
 
     def predict(self, X):
         """Recognise every motion as the class of its nearest template.

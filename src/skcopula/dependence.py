@@ -186,19 +186,27 @@ def _normalised_gram(gram, weights, col_weights=None):
     frames used) and at least 1/2 otherwise, since they are sums of products
     of half-integer centred mid-ranks (or of signs). Entries of a constant
     channel become 0, rounding is clipped to [-1, 1], and a symmetric Gram
-    matrix (``col_weights`` None) gets the unit diagonal.
+    matrix (``col_weights`` None) gets the unit diagonal. ``gram`` (float64)
+    is overwritten with the result.
     """
     symmetric = col_weights is None
     if symmetric:
         col_weights = weights
     rows, cols = weights <= 0, col_weights <= 0
-    scale = np.sqrt(
-        np.where(rows, 1.0, weights)[:, :, np.newaxis]
-        * np.where(cols, 1.0, col_weights)[:, np.newaxis, :]
-    )
-    out = gram / scale
-    out[np.broadcast_to(rows[:, :, np.newaxis], out.shape)] = 0.0
-    out[np.broadcast_to(cols[:, np.newaxis, :], out.shape)] = 0.0
+    # Copies, taken before ``gram`` changes: the weights may be views of its
+    # diagonal.
+    row_w = np.where(rows, 1.0, weights)[:, :, np.newaxis]
+    col_w = np.where(cols, 1.0, col_weights)[:, np.newaxis, :]
+    # In place, the scale a chunk of motions at a time: the callers' Gram
+    # matrices are their own temporaries, and the result holds no second or
+    # third copy of them (the same divisions as ``gram / scale``).
+    out = gram
+    for part in _chunks(len(out), 8 * out[0].size):
+        out[part] /= np.sqrt(row_w[part] * col_w[part])
+    motion, channel = np.nonzero(rows)
+    out[motion, channel, :] = 0.0
+    motion, channel = np.nonzero(cols)
+    out[motion, :, channel] = 0.0
     np.clip(out, -1.0, 1.0, out=out)
     if symmetric:
         diag = np.arange(out.shape[1])
