@@ -165,3 +165,34 @@ def test_fuzzy_clustering_errors(func):
         func(X, 2, init=np.zeros((3, 2)))
     with pytest.raises(ValueError, match="X must be 2-D"):
         func(np.zeros(5), 2)
+
+
+@pytest.mark.parametrize("algorithm", [fuzzy_c_means, gustafson_kessel])
+def test_fuzzy_clustering_updates_in_blocks_bounded_memory(algorithm):
+    """An update holds no temporary of all samples beyond X and the memberships."""
+    import tracemalloc
+
+    X = np.random.default_rng(0).normal(size=(200_000, 22))
+    algorithm(X[:100], 5, max_iter=1, random_state=0)
+    tracemalloc.start()
+    try:
+        before = tracemalloc.get_traced_memory()[0]
+        algorithm(X, 5, max_iter=1, init=X[:5])
+        peak = tracemalloc.get_traced_memory()[1] - before
+    finally:
+        tracemalloc.stop()
+    assert peak < 0.5 * X.nbytes  # the memberships are 5 / 22 of X
+
+
+@pytest.mark.parametrize("algorithm", [fuzzy_c_means, gustafson_kessel])
+def test_fuzzy_clustering_blocks_change_only_rounding(algorithm, monkeypatch):
+    """Tiny blocks give the memberships and centres of one block, to rounding."""
+    from skcopula.baselines import _fuzzy
+
+    X = np.random.default_rng(1).normal(size=(300, 4))
+    whole = algorithm(X, 3, random_state=0)
+    monkeypatch.setattr(_fuzzy, "_BLOCK_ROWS", 7)
+    blocked = algorithm(X, 3, random_state=0)
+    assert whole[-1] == blocked[-1]  # the same number of iterations
+    for a, b in zip(whole[:-1], blocked[:-1], strict=True):
+        np.testing.assert_allclose(a, b, rtol=1e-10, atol=1e-12)

@@ -96,13 +96,38 @@ def _initial_centres(X, n_clusters, init, random_state):
     return np.array(centres)
 
 
-def _sq_euclidean(X, centres):
-    d = (
-        (X**2).sum(axis=1)[:, None]
-        - 2.0 * X @ centres.T
-        + (centres**2).sum(axis=1)[None, :]
-    )
-    return np.maximum(d, 0.0)
+#: Samples per block of the fuzzy c-means update. The update is a few
+#: passes over (n_samples, n_features) and (n_samples, n_clusters) arrays;
+#: a block's temporaries stay in the CPU caches, so an iteration costs the
+#: same per sample for any number of samples (measured on 22 features: 0.33
+#: ms per 1000 samples at 30k samples and 0.43 ms at 300k unblocked, 0.23
+#: ms at both in blocks of 8192).
+_BLOCK_ROWS = 8192
+
+
+def _fcm_update(X, x_sq, centres, u, fuzziness):
+    """Memberships to ``centres`` (into ``u``), block by block; the next centres.
+
+    Returns the centres of the new memberships (``sum_k u_ki^m x_k / sum_k
+    u_ki^m``, summed over the blocks) and the largest change of a
+    membership from the values ``u`` held before.
+    """
+    c_sq = (centres**2).sum(axis=1)
+    num = np.zeros_like(centres)
+    den = np.zeros(centres.shape[0])
+    change = 0.0
+    for start in range(0, X.shape[0], _BLOCK_ROWS):
+        rows = slice(start, start + _BLOCK_ROWS)
+        block = X[rows]
+        d = x_sq[rows, None] - 2.0 * block @ centres.T + c_sq
+        np.maximum(d, 0.0, out=d)
+        new = fuzzy_memberships(d, fuzziness)
+        change = max(change, float(np.abs(new - u[rows]).max()))
+        u[rows] = new
+        um = new**fuzziness
+        num += um.T @ block
+        den += um.sum(axis=0)
+    return num / den[:, None], change
 
 
 def fuzzy_c_means(
@@ -154,39 +179,74 @@ def fuzzy_c_means(
     """
     X = _check_inputs(X, n_clusters, fuzziness)
     centres = _initial_centres(X, n_clusters, init, random_state)
-    u = fuzzy_memberships(_sq_euclidean(X, centres), fuzziness)
+    x_sq = np.einsum("ij,ij->i", X, X)  # no (n_samples, n_features) temporary
+    # Each pass computes the memberships to the centres and, from them, the
+    # next centres (the two updates of an iteration, fused block by block).
+    u = np.zeros((X.shape[0], n_clusters))
+    following, _ = _fcm_update(X, x_sq, centres, u, fuzziness)
     n_iter = 0
     for n_iter in range(1, max_iter + 1):  # noqa: B007
-        um = u**fuzziness
-        centres = (um.T @ X) / um.sum(axis=0)[:, None]
-        u_new = fuzzy_memberships(_sq_euclidean(X, centres), fuzziness)
-        change = np.abs(u_new - u).max()
-        u = u_new
+        centres = following
+        following, change = _fcm_update(X, x_sq, centres, u, fuzziness)
         if change <= tol:
             break
     return centres, u, n_iter
 
 
-def _gk_norms(X, centres, um, reg_covar, max_condition):
-    """Return the GK squared distances and the regularised covariances."""
+def _gk_norms(X, centres, u, fuzziness, reg_covar, max_condition):
+    """Regularised fuzzy covariances and the GK norm of every cluster.
+
+    The scatter matrices are summed block by block (see ``_BLOCK_ROWS``).
+    Returns the covariances ``(c, d, d)``, their eigenvectors ``(c, d, d)``
+    and the weight of every eigen-direction in the squared GK distance
+    ``(c, d)``: ``A_i = det(F_i)^(1/d) F_i^-1``.
+    """
     n_clusters, d = centres.shape
-    sq = np.empty((X.shape[0], n_clusters))
+    scatter = np.zeros((n_clusters, d, d))
+    total = np.zeros(n_clusters)
+    for start in range(0, X.shape[0], _BLOCK_ROWS):
+        block = X[start : start + _BLOCK_ROWS]
+        um = u[start : start + _BLOCK_ROWS] ** fuzziness
+        for i in range(n_clusters):
+            diff = block - centres[i]
+            scatter[i] += (diff * um[:, i, None]).T @ diff
+        total += um.sum(axis=0)
     covariances = np.empty((n_clusters, d, d))
+    vectors = np.empty((n_clusters, d, d))
+    weights = np.empty((n_clusters, d))
     for i in range(n_clusters):
-        diff = X - centres[i]
-        w = um[:, i]
-        cov = (diff * w[:, None]).T @ diff / w.sum()
-        eigval, eigvec = np.linalg.eigh(cov)
+        eigval, eigvec = np.linalg.eigh(scatter[i] / total[i])
         top = max(eigval.max(), 0.0)
         floor = max(top / max_condition, reg_covar)
         eigval = np.maximum(eigval, floor) + reg_covar
         covariances[i] = (eigvec * eigval) @ eigvec.T
         # A_i = det(F)^(1/d) F^-1: scale each eigen-direction accordingly.
-        log_det = np.log(eigval).sum()
-        weights = np.exp(log_det / d) / eigval
-        proj = diff @ eigvec
-        sq[:, i] = (proj**2 * weights).sum(axis=1)
-    return np.maximum(sq, 0.0), covariances
+        weights[i] = np.exp(np.log(eigval).sum() / d) / eigval
+        vectors[i] = eigvec
+    return covariances, vectors, weights
+
+
+def _gk_update(X, centres, vectors, weights, u, fuzziness):
+    """:func:`_fcm_update` with the GK norms of :func:`_gk_norms`."""
+    n_clusters = centres.shape[0]
+    num = np.zeros_like(centres)
+    den = np.zeros(n_clusters)
+    change = 0.0
+    for start in range(0, X.shape[0], _BLOCK_ROWS):
+        rows = slice(start, start + _BLOCK_ROWS)
+        block = X[rows]
+        d = np.empty((block.shape[0], n_clusters))
+        for i in range(n_clusters):
+            proj = (block - centres[i]) @ vectors[i]
+            d[:, i] = (proj**2 * weights[i]).sum(axis=1)
+        np.maximum(d, 0.0, out=d)
+        new = fuzzy_memberships(d, fuzziness)
+        change = max(change, float(np.abs(new - u[rows]).max()))
+        u[rows] = new
+        um = new**fuzziness
+        num += um.T @ block
+        den += um.sum(axis=0)
+    return num / den[:, None], change
 
 
 def gustafson_kessel(
@@ -254,16 +314,17 @@ def gustafson_kessel(
     """
     X = _check_inputs(X, n_clusters, fuzziness)
     centres = _initial_centres(X, n_clusters, init, random_state)
-    u = fuzzy_memberships(_sq_euclidean(X, centres), fuzziness)
+    u = np.zeros((X.shape[0], n_clusters))
+    x_sq = np.einsum("ij,ij->i", X, X)
+    following, _ = _fcm_update(X, x_sq, centres, u, fuzziness)
     n_iter = 0
     covariances = None
     for n_iter in range(1, max_iter + 1):  # noqa: B007
-        um = u**fuzziness
-        centres = (um.T @ X) / um.sum(axis=0)[:, None]
-        sq, covariances = _gk_norms(X, centres, um, reg_covar, max_condition)
-        u_new = fuzzy_memberships(sq, fuzziness)
-        change = np.abs(u_new - u).max()
-        u = u_new
+        centres = following
+        covariances, vectors, weights = _gk_norms(
+            X, centres, u, fuzziness, reg_covar, max_condition
+        )
+        following, change = _gk_update(X, centres, vectors, weights, u, fuzziness)
         if change <= tol:
             break
     return centres, u, covariances, n_iter
