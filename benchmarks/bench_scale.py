@@ -2,17 +2,31 @@
 
 Motions are 300 frames of 21 channels (10 classes: a smooth class trajectory
 plus noise), for 1k / 10k / 50k motions; then 1k motions of 100 and 300
-channels. For every model of ``BUILDERS`` it prints the fit and predict
-seconds (wall time, and in brackets the CPU time of the process, which a
-loaded machine disturbs less; both without tracing), the peak memory that
-fit and predict allocate above what was held before them (measured with
-:mod:`tracemalloc` in a second, traced run), and that peak as a multiple of
-the input size (``X.nbytes``). The time ratio per 10x motions is the growth
-of the CPU time between two sizes scaled to a factor 10
-(``(t2 / t1) ** (1 / log10(n2 / n1))``): 10 means linear. After the
-motion sweep, a check fits the copula classifier with and without learned
-thresholds at 16k motions. A fit is traced only when it took at most
-``--trace-fit-seconds`` CPU seconds (tracing nearly doubles hmmlearn's fit).
+channels. For every model of ``BUILDERS`` it prints:
+
+- fit and predict seconds: wall time and, in brackets, the CPU time of this
+  process (``time.process_time``, all its threads), which the other
+  processes of a shared machine disturb much less; both without tracing. A
+  cell whose first fit + predict took at most ``--repeat-seconds`` CPU
+  seconds is run ``--repeats`` times and keeps the fastest fit and predict
+  (``runs`` says how many); larger cells run once, so a disturbance can only
+  raise a ratio, never hide a cost;
+- the peak memory that fit and predict allocate above what was held before
+  them (:mod:`tracemalloc`, in a second, traced run) and that peak as a
+  multiple of the input size (``X.nbytes``). A fit is traced only when it
+  took at most ``--trace-fit-seconds`` CPU seconds (tracing nearly doubles
+  hmmlearn's fit);
+- the time ratio per 10x motions: the growth of the CPU time between two
+  sizes scaled to a factor 10 (``(t2 / t1) ** (1 / log10(n2 / n1))``), 10
+  meaning linear;
+- for the iterative models (``n_iter_``: the baselines' EM or clustering
+  iterations, summed over classes) the iterations and the same ratio of the
+  CPU time per iteration: how the cost of one iteration grows, apart from
+  how many iterations the data take to converge (which varies with the
+  data and the seeds, not with the implementation's scaling).
+
+After the motion sweep, a check fits the copula classifier with and without
+learned thresholds at 16k motions (best of ``--repeats``).
 
 Targets: every predict within 1x the input in extra memory; the learned
 thresholds' fit within 3x of the plain fit at 16k motions; times linear in
@@ -21,11 +35,14 @@ the motions (ratio per 10x at most 12).
 A cell whose fit + predict CPU time, extrapolated from the previous sizes of
 its sweep (motions, or channels from the 1k x 21 cell on, with the growth
 exponent seen between the last two sizes, at least linear), would exceed
-``--max-seconds`` is skipped with a note. Run (it takes minutes; the full run
-holds a 2.5 GB input at 50k motions)::
+``--max-seconds`` is skipped with a note; so is one whose fit's peak memory,
+extrapolated the same way from the traced fits, would exceed ``--max-gib``.
+Run (it takes about an hour on two cores; the full run holds a 2.5 GB input
+at 50k motions)::
 
     nice python benchmarks/bench_scale.py
     python benchmarks/bench_scale.py --quick   # 1k and 10k motions only
+    python benchmarks/bench_scale.py --sizes 1000 --channels --models copula
 
 Adding a model is one entry of ``BUILDERS``: a name, a function returning a
 fresh estimator (or raising ImportError when it does not exist yet), and the
@@ -37,6 +54,7 @@ import math
 import platform
 import time
 import tracemalloc
+from functools import partial
 
 import numpy as np
 from sklearn.base import clone
@@ -133,17 +151,41 @@ def _traced(func):
     return out, peak
 
 
-def measure(estimator, X, y, trace_fit_seconds):
+def _iterations(model):
+    """Total iterations of the fit (``n_iter_`` summed over classes), or None."""
+    n_iter = getattr(model, "n_iter_", None)
+    return None if n_iter is None else int(np.sum(n_iter))
+
+
+def measure(estimator, X, y, trace_fit_seconds, repeat_seconds=20.0, repeats=3):
     """Fit and predict seconds and peak extra bytes of ``estimator`` on X.
+
+    Times are the process CPU time (``time.process_time``: every thread of
+    this process, not the other processes of a shared machine) and the wall
+    time. A cell whose first fit + predict took at most ``repeat_seconds``
+    CPU seconds is timed ``repeats`` times and keeps the fastest run of
+    each, so that the small sizes, which carry the ratios' denominators,
+    are not inflated by a single disturbed run; larger cells run once (a
+    disturbance there can only raise their ratio, never hide a cost).
 
     The fit is traced again (for its memory) only when the untraced fit took
     at most ``trace_fit_seconds`` CPU seconds: tracing nearly doubles the
     time of Python-heavy fits (hmmlearn's), and the fits' memory does not
     depend on the number of motions (about 2x the input for the baselines).
     """
-    model, fit_s, fit_cpu = _timed(lambda: clone(estimator).fit(X, y))
-    pred, predict_s, predict_cpu = _timed(lambda: model.predict(X))
+    fit_s = predict_s = fit_cpu = predict_cpu = math.inf
+    runs = 0
+    while True:
+        model, wall, cpu = _timed(lambda: clone(estimator).fit(X, y))
+        fit_s, fit_cpu = min(fit_s, wall), min(fit_cpu, cpu)
+        pred, wall, cpu = _timed(partial(model.predict, X))
+        predict_s, predict_cpu = min(predict_s, wall), min(predict_cpu, cpu)
+        runs += 1
+        if runs >= repeats or fit_cpu + predict_cpu > repeat_seconds:
+            break
+        del model, pred
     accuracy = float(np.mean(pred == y))
+    iterations = _iterations(model)
     del pred
     _, predict_mem = _traced(lambda: model.predict(X))
     fit_mem = None
@@ -158,6 +200,8 @@ def measure(estimator, X, y, trace_fit_seconds):
         "fit_mem": fit_mem,
         "predict_mem": predict_mem,
         "accuracy": accuracy,
+        "iterations": iterations,
+        "runs": runs,
     }
 
 
@@ -184,29 +228,54 @@ def _print_row(name, shape, res, nbytes, prev):
     fit_mem = "not traced"
     if res["fit_mem"] is not None:
         fit_mem = f"{res['fit_mem'] / 2**20:.0f} ({res['fit_mem'] / nbytes:.2f}x)"
-    ratio_fit = ratio_pred = "-"
+    ratio_fit = ratio_pred = ratio_iter = "-"
+    iterations = "-" if res["iterations"] is None else str(res["iterations"])
     if prev is not None:
         n_prev, _, before = prev
         ratio_fit = f"{_per_10x(before['fit_cpu'], res['fit_cpu'], n_prev, n):.1f}"
         ratio_pred = (
             f"{_per_10x(before['predict_cpu'], res['predict_cpu'], n_prev, n):.1f}"
         )
+        if res["iterations"] and before["iterations"]:
+            per_iter = res["fit_cpu"] / res["iterations"]
+            per_iter_before = before["fit_cpu"] / before["iterations"]
+            ratio_iter = f"{_per_10x(per_iter_before, per_iter, n_prev, n):.1f}"
     print(
         f"| {name} | {n} x {frames} x {channels} | {nbytes / 2**20:.0f} "
         f"| {res['fit_s']:.2f} ({res['fit_cpu']:.2f}) "
-        f"| {res['predict_s']:.2f} ({res['predict_cpu']:.2f}) "
+        f"| {res['predict_s']:.2f} ({res['predict_cpu']:.2f}) | {res['runs']} "
         f"| {fit_mem} "
         f"| {res['predict_mem'] / 2**20:.0f} ({res['predict_mem'] / nbytes:.2f}x) "
-        f"| {ratio_fit} | {ratio_pred} | {res['accuracy']:.3f} |",
+        f"| {ratio_fit} | {ratio_pred} | {iterations} | {ratio_iter} "
+        f"| {res['accuracy']:.3f} |",
         flush=True,
     )
 
 
-def _sweep(estimators, shapes, axis, max_seconds, history, trace_fit_seconds):
+def _projected_gib(history, size):
+    """Peak extra GiB of the next fit, extrapolated like _projected_seconds.
+
+    From the traced fit peaks of the last two cells (their growth exponent,
+    at least 1); None when the last cell's fit was not traced.
+    """
+    peaks = [(s, res["fit_mem"]) for s, _, res in history if res["fit_mem"]]
+    if not peaks or peaks[-1][0] != history[-1][0]:
+        return None
+    s_last, m_last = peaks[-1]
+    exponent = 1.0
+    if len(peaks) >= 2:
+        s_prev, m_prev = peaks[-2]
+        exponent = max(1.0, math.log(m_last / m_prev) / math.log(s_last / s_prev))
+    return m_last * (size / s_last) ** exponent / 2**30
+
+
+def _sweep(estimators, shapes, axis, history, opts):
     """Measure every model on every shape; ``axis`` is the dimension that grows.
 
-    ``history[name]`` holds ``(size, cpu seconds)`` of the cells run so far
-    along this sweep; it projects the next cell (see _projected_seconds).
+    ``history[name]`` holds ``(size, cpu seconds, result)`` of the cells run
+    so far along this sweep; it projects the next cell's time (see
+    _projected_seconds) and fit memory (_projected_gib), and a cell beyond
+    ``--max-seconds`` or ``--max-gib`` is skipped with a note.
     """
     for shape in shapes:
         X, y = make_motions(*shape)
@@ -214,17 +283,34 @@ def _sweep(estimators, shapes, axis, max_seconds, history, trace_fit_seconds):
             if limit is not None and shape[0] > limit:
                 continue
             past = history.setdefault(name, [])
+            where = " x ".join(map(str, shape))
             if past:
                 projected = _projected_seconds(past, shape[axis])
-                if projected > max_seconds:
+                gib = _projected_gib(past, shape[axis])
+                if projected > opts.max_seconds:
                     print(
-                        f"<!-- {name} at {' x '.join(map(str, shape))}: skipped, "
-                        f"about {projected:.0f} cpu s projected for one fit and "
-                        f"predict (--max-seconds {max_seconds}) -->",
+                        f"<!-- {name} at {where}: skipped, about {projected:.0f} "
+                        "cpu s projected for one fit and predict (--max-seconds "
+                        f"{opts.max_seconds:g}) -->",
                         flush=True,
                     )
                     continue
-            res = measure(estimator, X, y, trace_fit_seconds)
+                if gib is not None and gib > opts.max_gib:
+                    print(
+                        f"<!-- {name} at {where}: skipped, about {gib:.1f} GiB "
+                        f"projected for the fit's peak (--max-gib {opts.max_gib:g})"
+                        " -->",
+                        flush=True,
+                    )
+                    continue
+            res = measure(
+                estimator,
+                X,
+                y,
+                opts.trace_fit_seconds,
+                opts.repeat_seconds,
+                opts.repeats,
+            )
             prev = past[-1] if past and axis == 0 else None
             _print_row(name, shape, res, X.nbytes, prev)
             past.append((shape[axis], res["fit_cpu"] + res["predict_cpu"], res))
@@ -234,39 +320,43 @@ def _sweep(estimators, shapes, axis, max_seconds, history, trace_fit_seconds):
 def _header():
     print(
         "\n| model | motions x frames x channels | input MiB | fit s (cpu s) "
-        "| predict s (cpu s) | fit peak extra MiB (x input) "
+        "| predict s (cpu s) | runs | fit peak extra MiB (x input) "
         "| predict peak extra MiB (x input) | fit cpu per 10x "
-        "| predict cpu per 10x | training accuracy |"
+        "| predict cpu per 10x | fit iterations | fit cpu per iteration per 10x "
+        "| training accuracy |"
     )
-    print("|---|---|---|---|---|---|---|---|---|---|", flush=True)
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|", flush=True)
 
 
-def run(sizes, channel_sizes, max_seconds, learned_check, trace_fit_seconds=60.0):
+def _best_fit(builder, X, y, repeats):
+    """Fastest of ``repeats`` fits: wall and CPU seconds."""
+    runs = [_timed(lambda: builder().fit(X, y))[1:] for _ in range(repeats)]
+    return min(w for w, _ in runs), min(c for _, c in runs)
+
+
+def run(sizes, channel_sizes, learned_check, opts):
     _header()
     estimators = []
     for name, builder, limit in BUILDERS:
+        if opts.models and name not in opts.models:
+            continue
         try:
             estimators.append((name, builder(), limit))
         except ImportError as exc:
             print(f"<!-- {name}: skipped, it cannot be imported ({exc}) -->")
     by_motions = {}
-    _sweep(
-        estimators,
-        [(n, 300, 21) for n in sizes],
-        0,
-        max_seconds,
-        by_motions,
-        trace_fit_seconds,
-    )
+    _sweep(estimators, [(n, 300, 21) for n in sizes], 0, by_motions, opts)
     if learned_check:
         X, y = make_motions(learned_check)
-        _, plain_s, plain_cpu = _timed(lambda: _copula().fit(X, y))
-        _, learned_s, learned_cpu = _timed(lambda: _copula_learned().fit(X, y))
+        plain_s, plain_cpu = _best_fit(_copula, X, y, opts.repeats)
+        learned_s, learned_cpu = _best_fit(_copula_learned, X, y, opts.repeats)
+        del X, y
         print(
-            f"\nlearned-alpha fit at {learned_check} motions: {learned_s:.2f} s "
-            f"({learned_cpu:.2f} cpu s), plain fit {plain_s:.2f} s "
-            f"({plain_cpu:.2f} cpu s), ratio {learned_s / plain_s:.1f}x wall, "
-            f"{learned_cpu / plain_cpu:.1f}x cpu (target <= 3x)",
+            f"\nlearned-alpha fit at {learned_check} motions (best of "
+            f"{opts.repeats}): {learned_s:.2f} s ({learned_cpu:.2f} cpu s), plain "
+            f"fit {plain_s:.2f} s ({plain_cpu:.2f} cpu s), ratio "
+            f"{learned_s / plain_s:.1f}x wall, {learned_cpu / plain_cpu:.1f}x cpu "
+            "(target <= 3x)",
             flush=True,
         )
     # The channel sweep starts from the 1k x 21 cell when there is one.
@@ -276,14 +366,7 @@ def run(sizes, channel_sizes, max_seconds, learned_check, trace_fit_seconds=60.0
         name: [(21, cpu, res) for n, cpu, res in past if n == 1000]
         for name, past in by_motions.items()
     }
-    _sweep(
-        estimators,
-        [(1000, 300, m) for m in channel_sizes],
-        2,
-        max_seconds,
-        by_channels,
-        trace_fit_seconds,
-    )
+    _sweep(estimators, [(1000, 300, m) for m in channel_sizes], 2, by_channels, opts)
 
 
 def main():
@@ -295,12 +378,42 @@ def main():
     parser.add_argument(
         "--channels", type=int, nargs="*", default=None, help="channel counts (1k)"
     )
-    parser.add_argument("--max-seconds", type=float, default=300.0)
+    parser.add_argument(
+        "--models",
+        nargs="+",
+        default=None,
+        choices=[name for name, _, _ in BUILDERS],
+        help="models to run (default: all)",
+    )
+    parser.add_argument(
+        "--max-seconds",
+        type=float,
+        default=300.0,
+        help="skip a cell projected above this many CPU s for fit + predict",
+    )
+    parser.add_argument(
+        "--max-gib",
+        type=float,
+        default=8.0,
+        help="skip a cell whose fit is projected above this many GiB extra",
+    )
     parser.add_argument(
         "--trace-fit-seconds",
         type=float,
         default=60.0,
         help="trace a fit's memory only when it took at most this many CPU s",
+    )
+    parser.add_argument(
+        "--repeats",
+        type=int,
+        default=3,
+        help="timed runs of a cell that takes at most --repeat-seconds (best kept)",
+    )
+    parser.add_argument(
+        "--repeat-seconds",
+        type=float,
+        default=20.0,
+        help="repeat a cell only when its first fit + predict took at most this",
     )
     parser.add_argument(
         "--learned-check",
@@ -320,7 +433,7 @@ def main():
         f"# bench_scale: {platform.processor() or platform.machine()}, numpy "
         f"{np.__version__}, Python {platform.python_version()}\n"
     )
-    run(sizes, channels, args.max_seconds, check, args.trace_fit_seconds)
+    run(sizes, channels, check, args)
 
 
 if __name__ == "__main__":
