@@ -25,6 +25,12 @@ channels. For every model of ``BUILDERS`` it prints:
   how many iterations the data take to converge (which varies with the
   data and the seeds, not with the implementation's scaling).
 
+BLAS keeps its own threads unless ``--blas-threads`` limits them: with
+several BLAS threads the CPU time also counts their waiting, which a busy
+machine lengthens, so ``--blas-threads 1`` gives the cleanest ratios of the
+models that call BLAS on large matrices (``CopulaRecognizer``'s fit; the
+baselines hold BLAS to one thread themselves).
+
 After the motion sweep, a check fits the copula classifier with and without
 learned thresholds at 16k motions (best of ``--repeats``).
 
@@ -416,6 +422,12 @@ def main():
         help="repeat a cell only when its first fit + predict took at most this",
     )
     parser.add_argument(
+        "--blas-threads",
+        type=int,
+        default=None,
+        help="BLAS threads of every model (threadpoolctl); default: the library's",
+    )
+    parser.add_argument(
         "--learned-check",
         type=int,
         default=None,
@@ -433,7 +445,14 @@ def main():
         f"# bench_scale: {platform.processor() or platform.machine()}, numpy "
         f"{np.__version__}, Python {platform.python_version()}\n"
     )
-    run(sizes, channels, check, args)
+    if args.blas_threads is None:
+        run(sizes, channels, check, args)
+    else:
+        from threadpoolctl import threadpool_limits
+
+        print(f"BLAS limited to {args.blas_threads} thread(s)\n")
+        with threadpool_limits(limits=args.blas_threads, user_api="blas"):
+            run(sizes, channels, check, args)
 
 
 if __name__ == "__main__":
