@@ -10,7 +10,8 @@ from sklearn.utils._param_validation import InvalidParameterError
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
 from skcopula.datasets import make_hand_motions
-from skcopula.rejection import OpenSetClassifier
+from skcopula.recognizer import CopulaRecognizer
+from skcopula.rejection import OpenSetClassifier, _SharedCovariance
 
 # --------------------------------------------------------------------------
 # Helpers
@@ -209,7 +210,8 @@ def test_open_set_sample_weight_reaches_template_and_held_out():
 def test_open_set_inner_cv_scores_known_answer():
     """Without LOO distances: minus the true class's decision in a stratified CV."""
     X, y = _blobs([15, 12, 10], spread=3.0)
-    clf = OpenSetClassifier(RidgeClassifier(), cv=4).fit(X, y)
+    clf = OpenSetClassifier(RidgeClassifier(), cv=4, threshold_rule="scale")
+    clf.fit(X, y)
     expected = np.empty(len(y))
     for train, test in StratifiedKFold(4).split(X, y):
         decision = RidgeClassifier().fit(X[train], y[train]).decision_function(X[test])
@@ -515,3 +517,206 @@ def test_open_set_predict_before_fit_raises():
 
     with pytest.raises(NotFittedError, match="not fitted"):
         OpenSetClassifier(CentroidTemplates()).predict(np.zeros((2, 3)))
+
+
+# --------------------------------------------------------------------------
+# The location rule (signed scores)
+
+
+def _location_rule(held_out, y, rate, min_class_size=5):
+    """The documented location rule, with numpy's median and quantile."""
+    classes = np.unique(y)
+    pooled = np.median(held_out)
+    loc = np.array(
+        [
+            np.median(held_out[y == k]) if np.sum(y == k) >= min_class_size else pooled
+            for k in classes
+        ]
+    )
+    spread = np.median(np.abs(held_out - loc[y]))
+    q = np.quantile((held_out - loc[y]) / spread, 1.0 - rate, method="weibull")
+    return loc + q * spread, spread
+
+
+def test_open_set_threshold_rule_auto_by_sign_of_held_out_scores():
+    """'auto': the scale rule for distances, the location rule for signed scores."""
+    X, y = _blobs([15, 12, 10], spread=3.0)
+    assert OpenSetClassifier(CentroidTemplates()).fit(X, y).threshold_rule_ == "scale"
+    clf = OpenSetClassifier(RidgeClassifier(), cv=4).fit(X, y)
+    assert clf.threshold_rule_ == "location"
+
+
+def test_open_set_location_rule_known_answer():
+    """Signed scores: class medians plus the pooled quantile of the pooled spread."""
+    X, y = _blobs([15, 12, 4], spread=3.0)
+    clf = OpenSetClassifier(RidgeClassifier(), cv=4, reject_rate=0.1).fit(X, y)
+    expected, spread = _location_rule(clf.held_out_scores_, y, 0.1)
+    np.testing.assert_allclose(clf.thresholds_, expected)
+    np.testing.assert_allclose(clf.class_scales_, spread)
+    assert clf.threshold_sources_.tolist() == ["class", "class", "pooled"]
+
+
+def test_open_set_location_unknown_score_above_one_iff_rejected():
+    """Location rule: unknown_score is 1 + (score - threshold) / spread."""
+    X, y = _blobs([30, 30, 30], spread=2.0)
+    test_X, _ = _blobs([40, 40, 40], seed=4, spread=4.0)
+    clf = OpenSetClassifier(RidgeClassifier(), reject_rate=0.2).fit(X, y)
+    score = clf.unknown_score(test_X)
+    np.testing.assert_array_equal(score > 1, clf.predict(test_X) == -1)
+    S = -clf.decision_function(test_X)
+    k = S.argmin(axis=1)
+    expected = 1 + (S.min(axis=1) - clf.thresholds_[k]) / clf.class_scales_[k]
+    np.testing.assert_allclose(score, expected)
+    assert 0 < np.mean(score > 1) < 1
+
+
+def test_open_set_location_rate_zero_rejects_nothing_and_ranks():
+    """reject_rate=0 with the location rule: no rejection, the same ranking."""
+    X, y = _blobs([20, 20], spread=2.0)
+    test_X, _ = _blobs([30, 30], seed=5, spread=4.0)
+    zero = OpenSetClassifier(RidgeClassifier(), reject_rate=0).fit(X, y)
+    some = OpenSetClassifier(RidgeClassifier(), reject_rate=0.1).fit(X, y)
+    assert np.all(zero.predict(test_X) != -1)
+    assert np.isinf(zero.thresholds_).all()
+    np.testing.assert_array_equal(
+        np.argsort(zero.unknown_score(test_X)), np.argsort(some.unknown_score(test_X))
+    )
+
+
+def test_open_set_location_rule_false_rejection_near_rate():
+    """On fresh motions of the known classes about reject_rate are rejected."""
+    X, y = _blobs([200, 200, 200], spread=2.0)
+    fresh, _ = _blobs([2000, 2000, 2000], seed=9, spread=2.0)
+    clf = OpenSetClassifier(LogisticRegression(), reject_rate=0.1).fit(X, y)
+    assert clf.threshold_rule_ == "location"
+    assert 0.07 < np.mean(clf.predict(fresh) == -1) < 0.13
+
+
+def test_open_set_threshold_rule_refused():
+    """An unknown threshold rule is refused by name."""
+    X, y = _blobs([10, 10])
+    with pytest.raises(InvalidParameterError, match="threshold_rule"):
+        OpenSetClassifier(CentroidTemplates(), threshold_rule="median").fit(X, y)
+
+
+# --------------------------------------------------------------------------
+# The shared-covariance Mahalanobis distances
+
+
+@pytest.mark.parametrize("n_features", [40, 4])
+def test_shared_covariance_distances_match_ledoit_wolf(n_features):
+    """Distances: sklearn's LedoitWolf on the pooled within-class residuals."""
+    from sklearn.covariance import LedoitWolf
+
+    rng = np.random.default_rng(1)
+    y = np.repeat([0, 1, 2], [8, 9, 10])
+    Z = rng.normal(size=(27, n_features)) + 2.0 * y[:, None]
+    model = _SharedCovariance(Z, y)
+    means = np.array([Z[y == k].mean(axis=0) for k in range(3)])
+    lw = LedoitWolf(assume_centered=True).fit(Z - means[y])
+    new = rng.normal(size=(6, n_features))
+    expected = np.column_stack([lw.mahalanobis(new - m) for m in means])
+    np.testing.assert_allclose(model.distances(new), expected, rtol=1e-8)
+    assert model.shrinkage_ == pytest.approx(lw.shrinkage_)
+
+
+@pytest.mark.parametrize("n_features", [40, 4])
+def test_shared_covariance_held_out_match_refits(n_features):
+    """Held-out: the class mean and covariance rebuilt without the row."""
+    rng = np.random.default_rng(2)
+    y = np.repeat([0, 1, 2], [6, 7, 1])
+    Z = rng.normal(size=(14, n_features)) + 2.0 * y[:, None]
+    model = _SharedCovariance(Z, y)
+    s = model.shrinkage_
+    means = np.array([Z[y == k].mean(axis=0) for k in range(3)])
+    R = Z - means[y]
+    lam = s * np.sum(R**2) / R.size  # s and mu of all the rows, kept
+    for i in range(13):
+        keep = np.arange(14) != i
+        rest = np.array([Z[keep & (y == k)].mean(axis=0) for k in range(3)])
+        Rk = Z[keep] - rest[y[keep]]
+        C = (1 - s) * Rk.T @ Rk / 13 + lam * np.eye(n_features)
+        d = Z[i] - rest[y[i]]
+        assert model.held_out_[i] == pytest.approx(d @ np.linalg.solve(C, d))
+    assert np.isnan(model.held_out_[13])  # a class of one row
+
+
+def test_shared_covariance_one_row_per_class_is_euclidean():
+    """No residual: the squared Euclidean distances, no held-out distance."""
+    Z = np.array([[0.0, 0.0], [3.0, 4.0]])
+    model = _SharedCovariance(Z, np.array([0, 1]))
+    np.testing.assert_allclose(model.distances([[0.0, 0.0]]), [[0.0, 25.0]])
+    assert np.isnan(model.held_out_).all()
+
+
+# --------------------------------------------------------------------------
+# CopulaRecognizer's unknown score
+
+
+def _motions(per_class, seed=0):
+    rng = np.random.default_rng(seed)
+
+    def motion(k):
+        n = int(rng.integers(40, 60))
+        t = np.linspace(0, 1, n)[:, None]
+        return np.sin(2 * np.pi * (k + 1) * t + [0, 1, 2]) + 0.2 * rng.normal(
+            size=(n, 3)
+        )
+
+    X = [motion(k) for k in range(4) for _ in range(per_class)]
+    return X, np.repeat(np.arange(4), per_class)
+
+
+def test_recognizer_reject_rate_thresholds_its_unknown_distances():
+    """reject_rate: held-out scores and test scores are the unknown distances."""
+    X, y = _motions(8)
+    known = y < 3
+    Xk = [x for x, k in zip(X, known, strict=True) if k]
+    model = CopulaRecognizer(reject_rate=0.1).fit(Xk, y[known])
+    inner = model.open_set_.estimator_
+    assert not hasattr(CopulaRecognizer().fit(Xk, y[known]), "unknown_distances")
+    held = (
+        CopulaRecognizer()
+        .fit(Xk, y[known])
+        .leave_one_out_unknown_distances(Xk, y[known])
+    )
+    np.testing.assert_allclose(model.open_set_.held_out_scores_, held)
+    U = inner.unknown_distances(X)
+    assert U.shape == (len(X), 3)
+    k = inner.decision_function(X).argmax(axis=1)
+    rejected = U[np.arange(len(X)), k] > model.open_set_.thresholds_[k]
+    np.testing.assert_array_equal(model.predict(X) == -1, rejected)
+    np.testing.assert_array_equal(model.unknown_score(X) > 1, rejected)
+
+
+def test_recognizer_leave_one_out_unknown_distances_fits_a_copy_when_unfitted():
+    """Unfitted (or fitted on other motions): a copy is fitted, same scores."""
+    X, y = _motions(5)
+    fitted = CopulaRecognizer().fit(X, y)
+    expected = fitted.leave_one_out_unknown_distances(X, y)
+    fresh = CopulaRecognizer()
+    np.testing.assert_allclose(fresh.leave_one_out_unknown_distances(X, y), expected)
+    assert not hasattr(fresh, "unknown_distances")
+    other = CopulaRecognizer().fit(X[::-1][:12], y[::-1][:12])
+    np.testing.assert_allclose(other.leave_one_out_unknown_distances(X, y), expected)
+
+
+def test_recognizer_reject_rate_zero_keeps_closed_set_predictions():
+    """reject_rate=0 predicts exactly as the closed-set model."""
+    X, y = _motions(5)
+    closed = CopulaRecognizer().fit(X[::2], y[::2])
+    zero = CopulaRecognizer(reject_rate=0).fit(X[::2], y[::2])
+    np.testing.assert_array_equal(zero.predict(X), closed.predict(X))
+
+
+def test_recognizer_reject_rate_rejects_a_class_never_trained():
+    """A class left out of training scores higher than the known test motions."""
+    from sklearn.metrics import roc_auc_score
+
+    X, y = _motions(10)
+    train = (y < 3) & (np.arange(len(y)) % 2 == 0)
+    Xt = [x for x, t in zip(X, train, strict=True) if t]
+    model = CopulaRecognizer(reject_rate=0.05).fit(Xt, y[train])
+    test = ~train
+    score = model.unknown_score([x for x, t in zip(X, test, strict=True) if t])
+    assert roc_auc_score(y[test] == 3, score) > 0.9

@@ -51,6 +51,7 @@ from scipy.stats import rankdata
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
 from sklearn.pipeline import Pipeline
 from sklearn.preprocessing import LabelEncoder
+from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
 from ._persistence import VersionedPickleMixin
@@ -891,3 +892,133 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         tags.input_tags.two_d_array = False
         tags.input_tags.three_d_array = True
         return tags
+
+    # ------------------------------------------------------------------
+    # Unknown-ness (open-set rejection)
+
+    def leave_one_out_unknown_distances(self, X, y, sample_weight=None):
+        """Held-out unknown score of every training motion to its own class.
+
+        The score of :meth:`unknown_distances` (lower is closer) of motion
+        ``i`` to its class by a model that did not see it: its pooled
+        leave-one-out decision and its leave-one-out Mahalanobis distance
+        to its class mean, both in closed form; ``inf`` for the motion of a
+        class of one motion, which has none.
+        :class:`~skcopula.rejection.OpenSetClassifier` sets its thresholds
+        on these (rather than on :meth:`leave_one_out_distances`) and
+        thresholds :meth:`unknown_distances`. A model already fitted on
+        ``(X, y)`` (as the rejection piece's is) keeps what
+        :meth:`unknown_distances` needs; otherwise a copy is fitted on them
+        here.
+
+        Parameters
+        ----------
+        X : collection of motions
+            Training motions.
+        y : array-like of shape (n_motions,)
+            Their labels.
+        sample_weight : None
+            Not supported; must be None.
+
+        Returns
+        -------
+        scores : ndarray of shape (n_motions,)
+        """
+        if sample_weight is not None:
+            raise ValueError("CopulaRecognizer does not support sample_weight.")
+        y = np.asarray(y)
+        model, F = self, None
+        if hasattr(self, "pipeline_"):
+            F = self.pipeline_[:-1].transform(validate_motions(self, X, reset=False))
+        if F is None or not self._trained_on(F, y):
+            model = clone(self).set_params(reject_rate=None).fit(X, y)
+            F = model.pipeline_[:-1].transform(validate_motions(model, X, reset=False))
+        return model._fit_unknown(F, y)
+
+    def _trained_on(self, F, y):
+        """Whether this model was fitted on the motions of features ``F``, ``y``.
+
+        Their number, the classes and (with the template expert) the class
+        templates must agree.
+        """
+        vote = self.pipeline_[-1]
+        if len(y) != vote.loo_decision_.shape[0]:
+            return False
+        if not np.array_equal(np.unique(y), self.classes_):
+            return False
+        if not hasattr(vote, "templates_"):
+            return True
+        y_index = np.searchsorted(self.classes_, y)
+        G = (F - vote.mean_) * vote.weights_
+        means = np.zeros_like(vote.templates_)
+        np.add.at(means, y_index, G)
+        means /= np.bincount(y_index, minlength=len(means))[:, None]
+        return bool(np.allclose(means, vote.templates_, rtol=1e-7, atol=1e-9))
+
+    def _standardised(self, F):
+        """Features centred and every view weighted to the same mean square."""
+        state = self._unknown_state
+        return (F - state["mean"]) * state["weights"]
+
+    def _fit_unknown(self, F, y):
+        """Fit the unknown score on the training features; held-out scores."""
+        from .rejection import _class_locations, _SharedCovariance
+
+        vote = self.pipeline_[-1]
+        y_index = np.searchsorted(self.classes_, y)
+        n_classes = len(self.classes_)
+        mean = F.mean(axis=0)
+        weights = np.ones(F.shape[1])
+        for sl in self.view_slices_:
+            centred = F[:, sl] - mean[sl]
+            norm = np.mean(np.einsum("ij,ij->i", centred, centred))
+            weights[sl] = 1.0 / np.sqrt(max(norm, 1e-300) * len(self.view_slices_))
+        self._unknown_state = {"mean": mean, "weights": weights}
+        mahalanobis = _SharedCovariance(self._standardised(F), y_index)
+        rows = np.arange(len(y_index))
+        decision = -vote.loo_decision_[rows, y_index]
+        decision = np.where(vote.held_out_, decision, np.nan)
+        parts = []
+        for name, held in (
+            ("decision", decision),
+            ("mahalanobis", mahalanobis.held_out_),
+        ):
+            locations, spread, _ = _class_locations(held, y_index, n_classes)
+            self._unknown_state[name] = (locations, spread)
+            parts.append((held - locations[y_index]) / spread)
+        self._unknown_state["model"] = mahalanobis
+        held_out = parts[0] + parts[1]
+        return np.where(np.isfinite(held_out), held_out, np.inf)
+
+    def _has_unknown_state(self):
+        return hasattr(self, "_unknown_state")
+
+    @available_if(_has_unknown_state)
+    def unknown_distances(self, X):
+        """Unknown-ness of every motion to every class; lower is closer.
+
+        The sum of two standardised scores of the motion to class ``k``:
+        minus its pooled decision, and its squared Mahalanobis distance to
+        the class mean in the feature table (every view weighted to the same
+        mean square, one covariance of the within-class residuals shrunk by
+        Ledoit-Wolf). Each is shifted by the median of the class's held-out
+        training scores and divided by their pooled median absolute
+        deviation, so 0 is a typical training motion of the class. Available
+        once :meth:`leave_one_out_distances` has run on the training
+        motions, as :class:`~skcopula.rejection.OpenSetClassifier` (and
+        ``reject_rate``) does in ``fit``.
+
+        Parameters
+        ----------
+        X : collection of motions
+
+        Returns
+        -------
+        scores : ndarray of shape (n_motions, n_classes)
+        """
+        state = self._unknown_state
+        F = self.pipeline_[:-1].transform(validate_motions(self, X, reset=False))
+        (dl, ds), (ml, ms) = state["decision"], state["mahalanobis"]
+        decision = self.pipeline_[-1].decision_function(F)
+        distances = state["model"].distances(self._standardised(F))
+        return (-decision - dl) / ds + (distances - ml) / ms

@@ -25,6 +25,7 @@ from sklearn.utils.validation import check_is_fitted
 from ._compat import (
     HasMethods,
     Interval,
+    StrOptions,
     _fit_context,
     _num_samples,
     _safe_indexing,
@@ -91,6 +92,194 @@ def _offset(scores):
     """Zero point of the unknown score: 0, or the least score if negative."""
     finite = scores[np.isfinite(scores)]
     return min(0.0, float(finite.min())) if finite.size else 0.0
+
+
+def _rejection_matrix(estimator, X):
+    """Scores to every class that a rejection thresholds, or None.
+
+    A final estimator with ``unknown_distances(X)`` (one score per class,
+    lower is closer, on the scale of its ``leave_one_out_distances``) gives
+    those, after the steps of a Pipeline before it; otherwise None, and the
+    class scores of :func:`_score_matrix` are thresholded.
+    """
+    if hasattr(estimator, "unknown_distances"):
+        return np.asarray(estimator.unknown_distances(X), dtype=np.float64)
+    if isinstance(estimator, Pipeline) and hasattr(
+        estimator.steps[-1][1], "unknown_distances"
+    ):
+        Z = X
+        for _, step in estimator.steps[:-1]:
+            if step is not None and step != "passthrough":
+                Z = step.transform(Z)
+        return np.asarray(estimator.steps[-1][1].unknown_distances(Z), np.float64)
+    return None
+
+
+def _class_locations(scores, y_encoded, n_classes, min_class_size=5):
+    """Median of every class's held-out scores and their pooled spread.
+
+    The location of a class is the median of its finite scores when it has
+    at least ``min_class_size`` of them, else the median of all classes'
+    scores; the spread is the median absolute deviation of every score from
+    its class's location, pooled over the classes (1 when it is 0 or there
+    is no finite score).
+
+    Parameters
+    ----------
+    scores : ndarray of shape (n_motions,)
+        Held-out scores; NaN or ``inf`` where there is none.
+    y_encoded : ndarray of shape (n_motions,)
+        Class indices ``0 .. n_classes - 1``.
+    n_classes : int
+        Number of classes.
+    min_class_size : int, default=5
+        Scores a class needs for a location of its own.
+
+    Returns
+    -------
+    locations : ndarray of shape (n_classes,)
+    spread : float
+    own : ndarray of shape (n_classes,) of bool
+        Whether each class's location is its own (not pooled).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.rejection import _class_locations
+    >>> scores = np.array([1.0, 2.0, 3.0, 4.0, 5.0, 10.0, 12.0])
+    >>> locations, spread, own = _class_locations(scores, np.array([0] * 5 + [1] * 2), 2)
+    >>> locations.tolist(), spread, own.tolist()
+    ([3.0, 4.0], 2.0, [True, False])
+    """
+    scores = np.asarray(scores, dtype=np.float64)
+    finite = np.isfinite(scores)
+    locations = np.zeros(n_classes)
+    own = np.zeros(n_classes, dtype=bool)
+    if not finite.any():
+        return locations, 1.0, own
+    values, labels = scores[finite], y_encoded[finite]
+    locations[:] = np.median(values)
+    for k in range(n_classes):
+        mine = values[labels == k]
+        if mine.size >= min_class_size:
+            locations[k] = np.median(mine)
+            own[k] = True
+    spread = float(np.median(np.abs(values - locations[labels])))
+    return locations, spread if spread > 0 else 1.0, own
+
+
+class _SharedCovariance:
+    """Squared Mahalanobis distances to class means, one shrunk covariance.
+
+    The covariance is that of the within-class residuals of all classes
+    pooled, shrunk towards a multiple of the identity with the Ledoit-Wolf
+    weight: ``C = (1 - s) R^T R / n + s mu I``, ``R`` the ``n`` residuals
+    (every row minus its class mean), ``mu = trace(R^T R) / (n p)`` and
+    ``s`` from :func:`sklearn.covariance.ledoit_wolf_shrinkage`. With fewer
+    rows than features it is inverted in the dual (Woodbury), so the cost
+    grows with ``n^2 p``, never ``p^3``.
+
+    ``held_out_`` gives the closed-form leave-one-out distance of every
+    training row to its own class: the class mean and the covariance are
+    rebuilt without the row (``s`` and ``mu`` kept), which removes from the
+    pooled scatter exactly ``n_k / (n_k - 1) r r^T`` (Sherman-Morrison); a
+    class of one row has none (NaN).
+
+    Parameters
+    ----------
+    Z : ndarray of shape (n_rows, n_features)
+        Training rows.
+    y_encoded : ndarray of shape (n_rows,)
+        Class indices ``0 .. n_classes - 1``, every class present.
+
+    Attributes
+    ----------
+    means_ : ndarray of shape (n_classes, n_features)
+    shrinkage_ : float
+    held_out_ : ndarray of shape (n_rows,)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.rejection import _SharedCovariance
+    >>> rng = np.random.default_rng(0)
+    >>> Z = np.concatenate([rng.normal(c, 1.0, size=(10, 3)) for c in (0, 5)])
+    >>> model = _SharedCovariance(Z, np.repeat([0, 1], 10))
+    >>> D = model.distances(np.array([[0.0, 0.0, 0.0], [5.0, 5.0, 5.0]]))
+    >>> D.argmin(axis=1).tolist()
+    [0, 1]
+    """
+
+    def __init__(self, Z, y_encoded):
+        from sklearn.covariance import ledoit_wolf_shrinkage
+
+        Z = np.asarray(Z, dtype=np.float64)
+        y_encoded = np.asarray(y_encoded)
+        n, p = Z.shape
+        n_classes = int(y_encoded.max()) + 1
+        counts = np.bincount(y_encoded, minlength=n_classes)
+        means = np.zeros((n_classes, p))
+        np.add.at(means, y_encoded, Z)
+        self.means_ = means / np.maximum(counts, 1)[:, None]
+        R = Z - self.means_[y_encoded]
+        mu = float(np.einsum("ij,ij->", R, R)) / (n * p)
+        if mu > 0:
+            s = float(ledoit_wolf_shrinkage(R, assume_centered=True))
+            s = min(max(s, 0.0), 1.0)
+        else:  # no residual (one row per class): Euclidean distances
+            mu, s = 1.0, 1.0
+        self.shrinkage_ = s
+        self._lam = s * mu
+        self._dual = n < p
+        self._R = R
+        self._K = self._inverse(R, n, s)
+        # Leave-one-out: C0 from n - 1 rows, q = r^T C0^-1 r, then
+        # Sherman-Morrison for the rank-one removal of b r r^T.
+        q = self._quadratic(R, R, self._inverse(R, max(n - 1, 1), s))
+        own = counts[y_encoded]
+        b = own / np.maximum(own - 1, 1)
+        beta = (1.0 - s) * b / max(n - 1, 1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            held = b**2 * q / (1.0 - beta * q)
+        self.held_out_ = np.where((own > 1) & (held >= 0), held, np.nan)
+
+    def _inverse(self, R, n_rows, s):
+        """The matrix of the quadratic form, for a covariance of ``n_rows`` rows."""
+        if s >= 1.0:
+            return None
+        if self._dual:
+            c = n_rows * self._lam / (1.0 - s)
+            return np.linalg.inv(c * np.eye(R.shape[0]) + R @ R.T)
+        C = (1.0 - s) * (R.T @ R) / n_rows + self._lam * np.eye(R.shape[1])
+        return np.linalg.inv(C)
+
+    def _quadratic(self, A, B, K):
+        """Row-wise ``a^T C^-1 b`` of the rows of ``A`` and ``B``."""
+        plain = np.einsum("ij,ij->i", A, B)
+        if K is None:
+            return plain / self._lam
+        if self._dual:
+            PA, PB = A @ self._R.T, B @ self._R.T
+            return (plain - np.einsum("ij,jk,ik->i", PA, K, PB)) / self._lam
+        return np.einsum("ij,jk,ik->i", A, K, B)
+
+    def distances(self, Z):
+        """Squared Mahalanobis distance of every row to every class mean.
+
+        Parameters
+        ----------
+        Z : ndarray of shape (n_rows, n_features)
+
+        Returns
+        -------
+        D : ndarray of shape (n_rows, n_classes)
+        """
+        Z = np.asarray(Z, dtype=np.float64)
+        out = np.empty((Z.shape[0], self.means_.shape[0]))
+        for k, mean in enumerate(self.means_):
+            diff = Z - mean
+            out[:, k] = self._quadratic(diff, diff, self._K)
+        return np.maximum(out, 0.0)
 
 
 class OpenSetClassifier(
@@ -236,22 +425,26 @@ class OpenSetClassifier(
         "unknown_label": [Integral, str],
         "cv": [Interval(Integral, 2, None, closed="left"), "cv_object"],
         "min_class_size": [Interval(Integral, 1, None, closed="left")],
+        "threshold_rule": [StrOptions({"auto", "scale", "location"})],
     }
 
     def __init__(
         self, estimator, *, reject_rate=0.05, unknown_label="auto", cv=5,
-        min_class_size=5,
+        min_class_size=5, threshold_rule="auto",
     ):  # fmt: skip
         self.estimator = estimator
         self.reject_rate = reject_rate
         self.unknown_label = unknown_label
         self.cv = cv
         self.min_class_size = min_class_size
+        self.threshold_rule = threshold_rule
 
     # ------------------------------------------------------------------
     # fit
 
-    def _leave_one_out_scores(self, X, y_encoded, sample_weight):
+    def _leave_one_out_scores(
+        self, X, y_encoded, sample_weight, method="leave_one_out_distances"
+    ):
         """Held-out scores from the final step's leave-one-out distances."""
         final = final_estimator(self.estimator_)
         Z = X
@@ -261,10 +454,10 @@ class OpenSetClassifier(
                     Z = step.transform(Z)
         y = self.classes_[y_encoded]
         kwargs = {} if sample_weight is None else {"sample_weight": sample_weight}
-        scores = np.asarray(final.leave_one_out_distances(Z, y, **kwargs), float)
+        scores = np.asarray(getattr(final, method)(Z, y, **kwargs), float)
         if scores.shape != y_encoded.shape:
             raise ValueError(
-                f"{type(final).__name__}.leave_one_out_distances returned shape "
+                f"{type(final).__name__}.{method} returned shape "
                 f"{scores.shape}; one distance per training motion "
                 f"{y_encoded.shape} was expected."
             )
@@ -306,8 +499,13 @@ class OpenSetClassifier(
         """Thresholds, unknown-score units, class scales and their sources."""
         n_classes = self.classes_.size
         finite = np.isfinite(held_out)
+        self.threshold_rule_ = self.threshold_rule
+        if self.threshold_rule == "auto":
+            signed = finite.any() and held_out[finite].min() < 0
+            self.threshold_rule_ = "location" if signed else "scale"
+        self._unknown_offsets = None
         if not finite.any():
-            S = _score_matrix(self.estimator_, X, n_classes)
+            S = self._scores(X)[1]
             S[np.arange(S.shape[0]), y_encoded] = np.inf
             nearest_other = np.full(n_classes, np.inf)
             np.minimum.at(nearest_other, y_encoded, S.min(axis=1))
@@ -316,6 +514,8 @@ class OpenSetClassifier(
             sources = np.full(n_classes, "nearest_other", object)
             thresholds = np.inf * span if self.reject_rate == 0 else nearest_other
             return thresholds, span, span, sources
+        if self.threshold_rule_ == "location":
+            return self._location_thresholds(held_out, y_encoded)
         # Scores above the zero point; a class's scale is their median.
         o = self.score_offset_
         above = held_out[finite] - o
@@ -338,6 +538,38 @@ class OpenSetClassifier(
         if self.reject_rate == 0:
             thresholds = np.full(n_classes, np.inf)
         return thresholds, q * scales, scales, sources
+
+    def _location_thresholds(self, held_out, y_encoded):
+        """The location rule: class medians, one pooled spread and quantile."""
+        n_classes = self.classes_.size
+        locations, spread, own = _class_locations(
+            held_out, y_encoded, n_classes, self.min_class_size
+        )
+        finite = np.isfinite(held_out)
+        shifted = (held_out[finite] - locations[y_encoded[finite]]) / spread
+        rate = self.reject_rate if self.reject_rate > 0 else 0.0
+        q = (
+            np.quantile(shifted, 1.0 - rate, method="weibull")
+            if rate > 0
+            else shifted.max()
+        )
+        at = locations + q * spread
+        # unknown_score = 1 + (s - threshold) / spread: the same unit per class.
+        self._unknown_offsets = at - spread
+        thresholds = at if self.reject_rate > 0 else np.full(n_classes, np.inf)
+        sources = np.where(own, "class", "pooled").astype(object)
+        return (
+            thresholds,
+            np.full(n_classes, spread),
+            np.full(n_classes, spread),
+            sources,
+        )
+
+    def _scores(self, X):
+        """Class scores (for the class) and the scores a threshold applies to."""
+        S = _score_matrix(self.estimator_, X, self.classes_.size)
+        U = _rejection_matrix(self.estimator_, X)
+        return S, (S if U is None else U)
 
     @_fit_context(prefer_skip_nested_validation=False)
     def fit(self, X, y, sample_weight=None):
@@ -383,7 +615,12 @@ class OpenSetClassifier(
             self.unknown_label, self.classes_, can_reject=self.reject_rate > 0
         )
         y_encoded = np.searchsorted(self.classes_, y)
-        if hasattr(final_estimator(self.estimator_), "leave_one_out_distances"):
+        final = final_estimator(self.estimator_)
+        if hasattr(final, "leave_one_out_unknown_distances"):
+            held_out = self._leave_one_out_scores(
+                X, y_encoded, sample_weight, "leave_one_out_unknown_distances"
+            )
+        elif hasattr(final, "leave_one_out_distances"):
             held_out = self._leave_one_out_scores(X, y_encoded, sample_weight)
         else:
             held_out = self._cross_validated_scores(X, y_encoded, sample_weight)
@@ -404,11 +641,11 @@ class OpenSetClassifier(
     # predictions
 
     def _nearest(self, X):
-        """Least score of every motion and the index of its class."""
+        """Thresholded score of every motion and the index of its class."""
         check_is_fitted(self)
-        S = _score_matrix(self.estimator_, X, self.classes_.size)
+        S, U = self._scores(X)
         nearest = S.argmin(axis=1)
-        return S[np.arange(S.shape[0]), nearest], nearest
+        return U[np.arange(U.shape[0]), nearest], nearest
 
     def predict(self, X):
         """Class of the least score, or ``unknown_label_`` beyond its threshold.
@@ -451,11 +688,13 @@ class OpenSetClassifier(
         """
         least, nearest = self._nearest(X)
         unit = self._unknown_units[nearest]
+        offsets = self._unknown_offsets
+        offset = self.score_offset_ if offsets is None else offsets[nearest]
         with np.errstate(divide="ignore", invalid="ignore"):
-            ratio = (least - self.score_offset_) / unit
+            ratio = (least - offset) / unit
         # A unit of zero (a threshold at the zero point): rejected if above it.
         flat = ~(unit > 0)
-        above = least > self.score_offset_
+        above = least > offset
         return np.where(flat, np.where(above, np.inf, 0.0), ratio)
 
     @available_if(_estimator_has("decision_function"))
