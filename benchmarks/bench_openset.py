@@ -12,9 +12,11 @@ every method it prints, as mean over the splits:
 
 - AUROC of unknown-vs-known for three unknown scores
   (:func:`~skcopula.model_selection.unknown_score`): the method's own
-  (``kind="auto"``: the least score over its threshold for
-  :class:`~skcopula.rejection.OpenSetClassifier`), the least distance
-  (``"nearest"``), and the least over the second least distance
+  (``kind="auto"``: the score :class:`~skcopula.rejection.OpenSetClassifier`
+  thresholds, over its threshold; for ``CopulaRecognizer(reject_rate=...)``
+  its ``unknown_distances``, decision plus shared-covariance Mahalanobis
+  distance), the least score (``"nearest"``: the least distance, or minus
+  the largest decision), and the least over the second least distance
   (``"ratio"``; ``"margin"`` for signed scores);
 - the known motions rejected, beside the rate asked for;
 - the unknown motions rejected;
@@ -241,6 +243,7 @@ def main(argv=None):
     print(header)
     print("-" * len(header))
     best = {}
+    rejected = {}
     for name in names:
         data = load(name)
         if data is None:
@@ -261,6 +264,8 @@ def main(argv=None):
                 best.setdefault(method, []).append(
                     (m["auto"], max(m["auto"], m["nearest"], m["ratio"]))
                 )
+                if asked is not None:
+                    rejected.setdefault(method, []).append(m["known_rejected"])
     print(
         "\nAUROC over the development panel (real recordings), mean (min): the "
         "method's own score, and the best of its three scores on each set "
@@ -272,6 +277,10 @@ def main(argv=None):
             f"  {method:<27} own {own.mean():.3f} ({own.min():.3f})   "
             f"best {top.mean():.3f} ({top.min():.3f})   over {len(own)} sets"
         )
+    print("\nKnown motions rejected over the development panel, min - max (asked):")
+    for method, values in rejected.items():
+        values = np.array(values)
+        print(f"  {method:<27} {values.min():5.1%} - {values.max():5.1%}")
 
 
 if __name__ == "__main__":

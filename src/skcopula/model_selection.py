@@ -889,8 +889,11 @@ def unknown_score(estimator, X, *, kind="auto"):
         motion between classes scores high even if near both. ``"margin"``:
         minus the gap between the second least and the least score.
         ``"auto"``: the estimator's own ``unknown_score`` when it has one
-        (:class:`~skcopula.rejection.OpenSetClassifier`: the least score
-        over its threshold), ``"nearest"`` otherwise.
+        (:class:`~skcopula.rejection.OpenSetClassifier`: the score it
+        thresholds over its threshold; for
+        ``CopulaRecognizer(reject_rate=...)`` its decision plus a
+        Mahalanobis distance in its feature table, the best score measured
+        for it), ``"nearest"`` otherwise.
 
     Returns
     -------

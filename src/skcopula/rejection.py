@@ -296,13 +296,17 @@ class OpenSetClassifier(
     The thresholds come from *held-out* scores of the training motions, the
     score of every training motion to its own class by a model that did not
     see it, so that about ``reject_rate`` of the motions of known classes
-    are rejected. Every class has a *scale*, the median of its held-out
-    scores (of all classes' scores pooled when it has fewer than
-    ``min_class_size``); the held-out scores divided by their class's scale
-    are pooled, and the threshold of a class is the ``1 - reject_rate``
-    quantile of them (Weibull's plotting position) times its scale. Each class thus gets a threshold of
-    its own size, while the rate is estimated on every held-out score at
-    once (see Notes).
+    are rejected. For distances (the ``"scale"`` rule) every class has a
+    *scale*, the median of its held-out scores (of all classes' scores
+    pooled when it has fewer than ``min_class_size``); the held-out scores
+    divided by their class's scale are pooled, and the threshold of a class
+    is the ``1 - reject_rate`` quantile of them (Weibull's plotting
+    position) times its scale. For signed scores, whose zero means nothing
+    (the ``"location"`` rule), every class has a *location*, the median of
+    its held-out scores, and the threshold is that location plus the
+    pooled quantile of the scores' deviations from their class's location.
+    Each class thus gets a threshold of its own, while the rate is
+    estimated on every held-out score at once (see Notes).
 
     Parameters
     ----------
@@ -326,7 +330,15 @@ class OpenSetClassifier(
         of a :class:`~sklearn.model_selection.StratifiedKFold` (see Notes),
         anything else is used as scikit-learn's ``cv`` parameters are.
     min_class_size : int, default=5
-        Held-out scores a class needs for a scale of its own.
+        Held-out scores a class needs for a scale (or location) of its own.
+    threshold_rule : {"auto", "scale", "location"}, default="auto"
+        How a class's threshold follows its held-out scores: ``"scale"``
+        multiplies the class's median score (from zero, or from the least
+        score when some are negative) by a common factor, for distances;
+        ``"location"`` adds a common deviation to the class's median score,
+        for scores with an arbitrary zero such as decisions. ``"auto"`` is
+        ``"scale"`` when no held-out score is negative, ``"location"``
+        otherwise.
 
     Attributes
     ----------
@@ -339,9 +351,14 @@ class OpenSetClassifier(
     thresholds_ : ndarray of shape (n_classes,)
         Threshold of every class on its score; ``inf`` when
         ``reject_rate=0``.
+    threshold_rule_ : {"scale", "location"}
+        The rule used (``threshold_rule`` with ``"auto"`` resolved).
     class_scales_ : ndarray of shape (n_classes,)
-        Scale of every class: the median of its held-out scores above
-        ``score_offset_`` (or of all classes' when it has too few).
+        Scale of every class: with the scale rule, the median of its
+        held-out scores above ``score_offset_`` (or of all classes' when it
+        has too few); with the location rule, the pooled median absolute
+        deviation of the held-out scores from their class's median, the
+        same for every class.
     threshold_sources_ : ndarray of shape (n_classes,), dtype=object
         Where every scale comes from: ``"class"`` (its own held-out
         scores), ``"pooled"`` (all classes' held-out scores) or
@@ -361,6 +378,12 @@ class OpenSetClassifier(
     Notes
     -----
     Held-out scores. When the final estimator has
+    ``leave_one_out_unknown_distances(Z, y)`` and ``unknown_distances(Z)``
+    (:class:`~skcopula.CopulaRecognizer`), the held-out scores are the
+    former and a motion's class is still that of its least class score,
+    but the score compared with the threshold is its ``unknown_distances``
+    to that class: the model chooses what it thresholds, on one scale for
+    training and new motions. Otherwise, when the final estimator has
     ``leave_one_out_distances(Z, y, sample_weight=None)`` (template
     classifiers: the distance of every training motion to its class template
     rebuilt without it, ``inf`` for a class of one motion), they are those,
@@ -387,6 +410,20 @@ class OpenSetClassifier(
     scores at ``reject_rate=0.05`` rejected up to 15% of the known test
     motions and this rule 0.7-9%. It assumes that the classes' held-out
     scores differ in scale more than in shape.
+
+    The location rule. A decision score has no natural zero: a constant
+    added to every class's decision changes nothing, but would change every
+    ratio to a scale. With ``m_k`` the median of class ``k``'s held-out
+    scores (of all when it has fewer than ``min_class_size``) and ``d`` the
+    median of ``|s - m_k|`` over every held-out score ``s`` of every class,
+    the threshold is ``m_k + q d``, ``q`` the ``1 - reject_rate`` quantile
+    (Weibull's position) of every ``(s - m_k) / d``; :meth:`unknown_score`
+    is ``1 + (s - threshold) / d``. A median of five scores is a steadier
+    estimate of a class's centre than of its scale from an arbitrary zero:
+    on the seven recordings of ``benchmarks/bench_openset.py``,
+    :class:`~skcopula.CopulaRecognizer`'s decisions at ``reject_rate=0.05``
+    rejected 1.9-8.8% of the known test motions with this rule and
+    2.4-11.7% with the scale rule.
 
     One training motion per class. When no class has a held-out score, the
     threshold of class ``k`` is the least score of its training motions to
@@ -669,8 +706,12 @@ class OpenSetClassifier(
 
         ``(s - o) / (th - o)``, with ``s`` the least score of the motion,
         ``th`` the threshold of that class and ``o`` the ``score_offset_``
-        (0 for distances, so the plain ratio ``s / th``). Above 1 the motion
-        is rejected; the scale is the same for every class. With
+        (0 for distances, so the plain ratio ``s / th``); with the location
+        rule ``1 + (s - th) / d``, ``d`` the pooled spread
+        (``class_scales_``). ``s`` is the score the threshold applies to
+        (the ``unknown_distances`` of the motion's class when the model has
+        them). Above 1 the motion is rejected; the scale is the same for
+        every class. With
         ``reject_rate=0`` nothing is rejected and ``th`` is taken at the
         largest held-out score instead of ``inf``, so that the scores still
         rank the motions as for any other rate.
