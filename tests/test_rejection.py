@@ -720,3 +720,17 @@ def test_recognizer_reject_rate_rejects_a_class_never_trained():
     test = ~train
     score = model.unknown_score([x for x, t in zip(X, test, strict=True) if t])
     assert roc_auc_score(y[test] == 3, score) > 0.9
+
+
+def test_recognizer_reject_rate_survives_save_and_load(tmp_path):
+    """The unknown score of a saved and loaded recogniser is unchanged (skops)."""
+    pytest.importorskip("skops")
+    from skcopula.persistence import load_model, save_model
+
+    X, y = _motions(5)
+    model = CopulaRecognizer(reject_rate=0.1).fit(X, y)
+    path = tmp_path / "model.skops"
+    save_model(model, path)
+    loaded = load_model(path)
+    np.testing.assert_allclose(loaded.unknown_score(X), model.unknown_score(X))
+    np.testing.assert_array_equal(loaded.predict(X), model.predict(X))

@@ -986,7 +986,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
             locations, spread, _ = _class_locations(held, y_index, n_classes)
             self._unknown_state[name] = (locations, spread)
             parts.append((held - locations[y_index]) / spread)
-        self._unknown_state["model"] = mahalanobis
+        self._unknown_state["model"] = mahalanobis.state()
         held_out = parts[0] + parts[1]
         return np.where(np.isfinite(held_out), held_out, np.inf)
 
@@ -1016,9 +1016,13 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         -------
         scores : ndarray of shape (n_motions, n_classes)
         """
+        from .rejection import _SharedCovariance
+
         state = self._unknown_state
         F = self.pipeline_[:-1].transform(validate_motions(self, X, reset=False))
         (dl, ds), (ml, ms) = state["decision"], state["mahalanobis"]
         decision = self.pipeline_[-1].decision_function(F)
-        distances = state["model"].distances(self._standardised(F))
+        distances = _SharedCovariance.distances_of(
+            state["model"], self._standardised(F)
+        )
         return (-decision - dl) / ds + (distances - ml) / ms

@@ -263,6 +263,21 @@ class _SharedCovariance:
             return (plain - np.einsum("ij,jk,ik->i", PA, K, PB)) / self._lam
         return np.einsum("ij,jk,ik->i", A, K, B)
 
+    def state(self):
+        """What :meth:`distances_of` needs: plain arrays and numbers.
+
+        Returns
+        -------
+        state : dict
+        """
+        return {
+            "means": self.means_,
+            "residuals": self._R,
+            "inverse": self._K,
+            "ridge": self._lam,
+            "dual": self._dual,
+        }
+
     def distances(self, Z):
         """Squared Mahalanobis distance of every row to every class mean.
 
@@ -274,11 +289,34 @@ class _SharedCovariance:
         -------
         D : ndarray of shape (n_rows, n_classes)
         """
+        return self.distances_of(self.state(), Z)
+
+    @staticmethod
+    def distances_of(state, Z):
+        """:meth:`distances` from a :meth:`state` (kept by a fitted model).
+
+        Parameters
+        ----------
+        state : dict
+        Z : ndarray of shape (n_rows, n_features)
+
+        Returns
+        -------
+        D : ndarray of shape (n_rows, n_classes)
+        """
         Z = np.asarray(Z, dtype=np.float64)
-        out = np.empty((Z.shape[0], self.means_.shape[0]))
-        for k, mean in enumerate(self.means_):
+        K, R, lam = state["inverse"], state["residuals"], state["ridge"]
+        out = np.empty((Z.shape[0], state["means"].shape[0]))
+        for k, mean in enumerate(state["means"]):
             diff = Z - mean
-            out[:, k] = self._quadratic(diff, diff, self._K)
+            plain = np.einsum("ij,ij->i", diff, diff)
+            if K is None:
+                out[:, k] = plain / lam
+            elif state["dual"]:
+                P = diff @ R.T
+                out[:, k] = (plain - np.einsum("ij,jk,ik->i", P, K, P)) / lam
+            else:
+                out[:, k] = np.einsum("ij,jk,ik->i", diff, K, diff)
         return np.maximum(out, 0.0)
 
 
