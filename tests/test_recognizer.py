@@ -11,7 +11,7 @@ from sklearn.linear_model import Ridge, RidgeCV
 from sklearn.model_selection import cross_val_score
 
 from skcopula.model_selection import InvertedStratifiedKFold
-from skcopula.recognizer import VIEWS, CopulaRecognizer, loo_ridge
+from skcopula.recognizer import VIEWS, CopulaRecognizer, loo_ridge, serial_lags
 
 
 def _motion(rng, k, n_frames, n_channels=3, noise=0.1):
@@ -318,3 +318,48 @@ def test_recognizer_quantiles_equal_marginal_quantiles():
     V = np.round(rng.normal(size=(4, 17, 3)), 1)  # with ties
     for q in (1, 3, 5):
         np.testing.assert_allclose(_quantiles(V, q), marginal_quantiles(V, q))
+
+
+def test_recognizer_autocorrelation_at_median_training_length():
+    """The serial view re-samples to the median training length, within bounds."""
+    X, y = _data(lengths=(150, 210))
+    model = CopulaRecognizer(views=("autocorrelation",)).fit(X, y)
+    views = model.pipeline_[0]
+    median = int(np.rint(np.median([len(m) for m in X])))
+    assert views.serial_points_ == median
+    assert views.serial_lags_ == serial_lags(median)
+    assert views.serial_lags_[-1] <= median / 2 < 2 * views.serial_lags_[-1]
+    short = CopulaRecognizer(views=("autocorrelation",)).fit(*_data(lengths=(20, 30)))
+    assert short.pipeline_[0].serial_points_ == 64  # never below n_points
+    long = CopulaRecognizer(views=("autocorrelation",)).fit(*_data(lengths=(900, 990)))
+    assert long.pipeline_[0].serial_points_ == 256  # never above 256
+    assert model.feature_names_out_[0] == f"rho[ch0->ch0]@lag1/{median}"
+
+
+def test_recognizer_autocorrelation_matches_scipy_midranks():
+    """Each serial column is the rank autocorrelation of scipy's mid-ranks."""
+    from scipy.stats import rankdata
+
+    X, y = _data(lengths=(120, 120))
+    model = CopulaRecognizer(views=("autocorrelation",)).fit(X, y)
+    views = model.pipeline_[0]
+    F = views.transform(X[:2])
+    m = X[0].shape[1]
+    for i in range(2):
+        # Independent: re-sampling at 120 frames is the identity; velocity
+        # channels are first differences after the first frame.
+        V = np.hstack([X[i][1:], np.diff(X[i], axis=0)])
+        c = rankdata(V, axis=0) - (len(V) + 1) / 2
+        expected = [
+            c[:-d, j] @ c[d:, j] / (c[:, j] @ c[:, j])
+            for d in views.serial_lags_
+            for j in range(2 * m)
+        ]
+        np.testing.assert_allclose(F[i], expected, rtol=1e-12)
+
+
+def test_serial_lags_are_octaves_up_to_half():
+    """serial_lags gives 1, 2, 4, ... up to half the length."""
+    assert serial_lags(2) == (1,)
+    assert serial_lags(64) == (1, 2, 4, 8, 16, 32)
+    assert serial_lags(63) == (1, 2, 4, 8, 16)

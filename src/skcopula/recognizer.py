@@ -16,9 +16,13 @@ marginals (Sklar's theorem splits a distribution into both):
     of the motion later (which channel leads which), with the same-time
     rho of the positions (``DependenceFeatures(lags=(0.1, 0.25))``).
 ``"autocorrelation"``
-    Spearman's rho of every channel and velocity with itself 1/64, 1/32,
-    1/16, 1/8, 1/4 and 1/2 of the motion later (the serial copula: how
-    smooth, how periodic, at six time scales).
+    Spearman's rho of every channel and velocity with itself 1, 2, 4, ...
+    frames later, up to half the motion (the serial copula: how smooth,
+    how periodic, at every octave of time scales). This view sees the
+    motions at their own time resolution: re-sampled to the median length
+    of the training motions (at least ``n_points``, at most 256 frames),
+    not to ``n_points``, so that the fine time scales of long recordings
+    are not lost.
 ``"quantiles"``
     Five quantiles of every channel and of every velocity over the whole
     motion (:func:`skcopula.marginals.marginal_quantiles`).
@@ -59,7 +63,7 @@ from .features import DependenceFeatures
 from .marginals import quantile_levels
 from .preprocessing import LowPassResampler
 
-__all__ = ["CopulaRecognizer", "loo_ridge"]
+__all__ = ["CopulaRecognizer", "loo_ridge", "serial_lags"]
 
 #: The views, in the order of the feature table.
 VIEWS = (
@@ -74,8 +78,8 @@ VIEWS = (
 EXPERTS = ("ridge", "template")
 #: Lags of the "lagged" view, fractions of the motion length.
 LAGS = (0.1, 0.25)
-#: Lags of the "autocorrelation" view, fractions of the motion length.
-AUTOCORRELATION_LAGS = (1 / 64, 1 / 32, 1 / 16, 1 / 8, 1 / 4, 1 / 2)
+#: Longest re-sampled length of the "autocorrelation" view (frames).
+SERIAL_MAX_POINTS = 256
 #: Time scales of the "increments" view, fractions of the motion length.
 INCREMENT_SCALES = (1 / 64, 1 / 16, 1 / 4)
 #: Segments (pyramid levels) of the "segments" view.
@@ -121,8 +125,35 @@ def _increments(Z):
     return np.concatenate([(Z[:, d:] - Z[:, :-d])[:, -T:] for d in steps], axis=2)
 
 
-def _rank_autocorrelation(V):
-    """Serial rank correlation of every channel at every lag.
+def serial_lags(n_frames):
+    """Lags of the "autocorrelation" view: 1, 2, 4, ... up to ``n_frames / 2``.
+
+    Parameters
+    ----------
+    n_frames : int
+        Frames of the re-sampled motions (at least 2).
+
+    Returns
+    -------
+    lags : tuple of int
+
+    Examples
+    --------
+    >>> from skcopula.recognizer import serial_lags
+    >>> serial_lags(64), serial_lags(206)
+    ((1, 2, 4, 8, 16, 32), (1, 2, 4, 8, 16, 32, 64))
+    """
+    return tuple(2**k for k in range(int(np.log2(n_frames / 2.0)) + 1))
+
+
+def _serial_points(lengths, n_points):
+    """Re-sampled length of the "autocorrelation" view, from training lengths."""
+    median = int(np.rint(np.median(lengths)))
+    return int(np.clip(median, n_points, max(n_points, SERIAL_MAX_POINTS)))
+
+
+def _rank_autocorrelation(V, lags):
+    """Serial rank correlation of every channel at every lag (in frames).
 
     With ``c`` the centred mid-ranks of a channel over the whole motion,
     ``r_d = sum_t c[t] c[t + d] / sum_t c[t]^2`` (the classic rank
@@ -134,8 +165,7 @@ def _rank_autocorrelation(V):
     norm = np.einsum("ntc,ntc->nc", c, c)
     safe = np.where(norm > 0, norm, 1.0)
     out = []
-    for lag in AUTOCORRELATION_LAGS:
-        d = max(1, int(np.rint(lag * T)))
+    for d in lags:
         cov = np.einsum("ntc,ntc->nc", c[:, :-d], c[:, d:])
         out.append(np.where(norm > 0, cov / safe, 0.0))
     return np.concatenate(out, axis=1)
@@ -158,33 +188,35 @@ def _quantile_names(channels, n_quantiles, tag):
 
 
 class _CopulaViews(TransformerMixin, BaseEstimator):
-    """Equal-length motions ``(n, T, m)`` -> the feature table of the views.
+    """Validated motions of any lengths -> the feature table of the views.
 
-    Fitted ``view_slices_`` give each view's columns, ``scale_`` divides the
+    Motions are re-sampled to ``n_points`` frames (``resampler_``) for every
+    view but ``"autocorrelation"``, which sees them re-sampled to
+    ``serial_points_`` frames (``serial_resampler_``: the median training
+    length, see :func:`_serial_points`), at lags ``serial_lags_``. Fitted
+    ``view_slices_`` give each view's columns, ``scale_`` divides the
     quantile columns by their channel's spread in training (dependence
     columns are rank correlations in [-1, 1] and stay as they are).
     """
 
-    def __init__(self, views=VIEWS):
+    def __init__(self, views=VIEWS, n_points=64, cutoff=None):
         self.views = views
+        self.n_points = n_points
+        self.cutoff = cutoff
 
-    def _dependence(self):
-        return DependenceFeatures(time_channel=True, velocity=True)
-
-    def _lagged(self):
-        return DependenceFeatures(lags=LAGS)
-
-    def _raw(self, Z):
-        """Unscaled features of a batch, view by view."""
+    def _raw(self, motions):
+        """Unscaled features of a batch of motions, view by view."""
         blocks = []
-        Z = mark_time_major(Z)  # re-sampled motions: 64 frames may be < channels
+        # re-sampled motions: 64 frames may be fewer than the channels
+        Z = mark_time_major(self.resampler_.transform(motions))
         for view in self.views:
             if view == "dependence":
                 blocks.append(self.dependence_.transform(Z))
             elif view == "lagged":
                 blocks.append(self.lagged_.transform(Z))
             elif view == "autocorrelation":
-                blocks.append(_rank_autocorrelation(_velocity(Z)))
+                S = self.serial_resampler_.transform(motions)
+                blocks.append(_rank_autocorrelation(_velocity(S), self.serial_lags_))
             elif view == "quantiles":
                 q = _quantiles(_velocity(Z), N_QUANTILES)
                 blocks.append(q.reshape(len(Z), -1))
@@ -205,8 +237,8 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
                 names.extend(self.lagged_.get_feature_names_out(channels))
             elif view == "autocorrelation":
                 names.extend(
-                    f"rho[{c}->{c}]@lag{lag:g}"
-                    for lag in AUTOCORRELATION_LAGS
+                    f"rho[{c}->{c}]@lag{lag}/{self.serial_points_}"
+                    for lag in self.serial_lags_
                     for c in velocity
                 )
             elif view == "quantiles":
@@ -236,7 +268,7 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
             elif view == "lagged":
                 width = self.lagged_.n_features_out_
             elif view == "autocorrelation":
-                width = len(AUTOCORRELATION_LAGS) * 2 * m
+                width = len(self.serial_lags_) * 2 * m
             elif view == "quantiles":
                 width = 2 * m * N_QUANTILES
                 cols = np.arange(start, start + width).reshape(2 * m, -1)
@@ -255,23 +287,30 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
             start += width
         self.n_features_out_ = start
 
-    def _unscaled(self, Z):
-        out = np.empty((len(Z), self.n_features_out_))
-        for start in range(0, len(Z), _BATCH):
-            out[start : start + _BATCH] = self._raw(Z[start : start + _BATCH])
+    def _unscaled(self, motions):
+        out = np.empty((len(motions), self.n_features_out_))
+        for start in range(0, len(motions), _BATCH):
+            out[start : start + _BATCH] = self._raw(motions[start : start + _BATCH])
         return out
 
-    def fit_transform(self, Z, y=None):
-        Z = np.asarray(Z, dtype=np.float64)
-        m = Z.shape[2]
+    def _resampler(self, n_points):
+        return LowPassResampler(n_points=n_points, cutoff=self.cutoff, method="linear")
+
+    def fit_transform(self, motions, y=None):
+        m = motions[0].shape[1]
         self.n_features_in_ = m
-        marked = mark_time_major(Z)
+        self.resampler_ = self._resampler(self.n_points).fit(motions[:1])
+        self.serial_points_ = _serial_points([len(x) for x in motions], self.n_points)
+        self.serial_lags_ = serial_lags(self.serial_points_)
+        self.serial_resampler_ = self._resampler(self.serial_points_).fit(motions[:1])
+        # The dependence views read the channel count and check the length.
+        first = mark_time_major(self.resampler_.transform(motions[:1]))
         self.dependence_ = DependenceFeatures(time_channel=True, velocity=True)
-        self.dependence_.fit(marked)
-        self.lagged_ = DependenceFeatures(lags=LAGS).fit(marked)
+        self.dependence_.fit(first)
+        self.lagged_ = DependenceFeatures(lags=LAGS).fit(first)
         self._layout(m)
         self.feature_names_out_ = self._names([f"ch{i}" for i in range(m)])
-        F = self._unscaled(Z)
+        F = self._unscaled(motions)
         # One spread per channel and view for the quantile columns (so that a
         # channel in millimetres and one in degrees weigh the same); the rank
         # correlations are on one scale already and are left as they are.
@@ -284,13 +323,13 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         F /= self.scale_  # in place: the table is the largest array of fit
         return F
 
-    def fit(self, Z, y=None):
-        self.fit_transform(Z)
+    def fit(self, motions, y=None):
+        self.fit_transform(motions)
         return self
 
-    def transform(self, Z):
+    def transform(self, motions):
         check_is_fitted(self)
-        F = self._unscaled(np.asarray(Z, dtype=np.float64))
+        F = self._unscaled(motions)
         F /= self.scale_
         return F
 
@@ -531,8 +570,10 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     frames (linear interpolation, after an optional low-pass filter) and
     described by six views (see the module documentation): rank
     correlations of channels, velocities and time (``"dependence"``),
-    lead-lag rank correlations (``"lagged"``), rank autocorrelations at six
-    lags (``"autocorrelation"``), marginal quantiles of channels
+    lead-lag rank correlations (``"lagged"``), rank autocorrelations at
+    lags of 1, 2, 4, ... frames (``"autocorrelation"``, on the motions
+    re-sampled to their median training length instead, between
+    ``n_points`` and 256 frames), marginal quantiles of channels
     and velocities over the whole motion (``"quantiles"``) and per half and
     quarter (``"segments"``), and quantiles of increments at three time
     scales (``"increments"``). Two experts judge the features:
@@ -551,7 +592,8 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     templates with two motions per class and on the ridge votes with more.
     The defaults were chosen once on a panel of seven public recording sets
     (``docs/recognizer.md`` gives the evidence); everything that depends on
-    the data (penalties, temperatures) is chosen in ``fit`` from the
+    the data (penalties, temperatures, the resolution of the
+    autocorrelation view) is chosen in ``fit`` from the
     training motions alone.
 
     Parameters
@@ -590,14 +632,18 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     feature_names_in_ : ndarray of shape (n_features_in_,)
         Channel names, when ``fit`` was given DataFrames with string columns.
     pipeline_ : Pipeline
-        The fitted internal pipeline: ``("resample", LowPassResampler)``,
-        ``("views", ...)`` (motions to the feature table), ``("vote", ...)``
-        (the pooled experts, decisions by class index).
+        The fitted internal pipeline: ``("views", ...)`` (motions to the
+        feature table: its ``resampler_`` and ``serial_resampler_`` are the
+        two fitted :class:`~skcopula.LowPassResampler`, ``serial_points_``
+        and ``serial_lags_`` the resolution and lags of the autocorrelation
+        view) and ``("vote", ...)`` (the pooled experts, decisions by class
+        index).
     feature_names_out_ : ndarray of str of shape (n_features_out,)
         Names of the features (``rho[a,b]@1.1``, ``rho[a->b]@lag0.1@1.1``,
         ``q50[d(a)]``, ``q50[a]@4.2``, ``q10[inc0.25(a)]``; see
         :class:`~skcopula.DependenceFeatures` for the rank-correlation
-        names; ``rho[a->a]@lag0.125`` is a rank autocorrelation).
+        names; ``rho[a->a]@lag4/206`` is a rank autocorrelation at a lag of
+        4 frames of motions re-sampled to 206).
     view_slices_ : list of slice
         Columns of each view in the feature table, in the order of ``views``.
     alpha_ : list of float
@@ -746,18 +792,15 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
             )
         self.classes_ = encoder.classes_
         y_index = encoder.transform(y)
-        resampler = LowPassResampler(
-            n_points=self.n_points, cutoff=self.cutoff, method="linear"
+        copula_views = _CopulaViews(
+            views=views, n_points=self.n_points, cutoff=self.cutoff
         )
-        copula_views = _CopulaViews(views=views)
-        F = copula_views.fit_transform(resampler.fit_transform(motions))
+        F = copula_views.fit_transform(motions)
         vote = _PooledVote(
             view_slices=copula_views.view_slices_, alphas=alphas, experts=experts
         )
         vote.fit(F, y_index)
-        self.pipeline_ = Pipeline(
-            [("resample", resampler), ("views", copula_views), ("vote", vote)]
-        )
+        self.pipeline_ = Pipeline([("views", copula_views), ("vote", vote)])
         channels = getattr(self, "feature_names_in_", None)
         if channels is not None:
             self.feature_names_out_ = copula_views._names([str(c) for c in channels])
