@@ -51,7 +51,6 @@ from numbers import Integral, Real
 import numpy as np
 from scipy.optimize import minimize_scalar
 from scipy.special import log_softmax, softmax
-from scipy.stats import rankdata
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
 from sklearn.pipeline import Pipeline
 from sklearn.preprocessing import LabelEncoder
@@ -59,6 +58,7 @@ from sklearn.utils.validation import check_is_fitted
 
 from ._persistence import VersionedPickleMixin
 from ._sequences import check_sequence_labels, mark_time_major, validate_motions
+from .dependence import _centred_midranks
 from .features import DependenceFeatures
 from .marginals import quantile_levels
 from .preprocessing import LowPassResampler
@@ -160,13 +160,12 @@ def _rank_autocorrelation(V, lags):
     autocorrelation coefficient: one ranking per channel serves every lag);
     a constant channel has 0.
     """
-    T = V.shape[1]
-    c = rankdata(V, axis=1) - (T + 1) / 2.0
-    norm = np.einsum("ntc,ntc->nc", c, c)
+    c = _centred_midranks(V)  # (n, channels, frames)
+    norm = np.einsum("nct,nct->nc", c, c)
     safe = np.where(norm > 0, norm, 1.0)
     out = []
     for d in lags:
-        cov = np.einsum("ntc,ntc->nc", c[:, :-d], c[:, d:])
+        cov = np.einsum("nct,nct->nc", c[:, :, :-d], c[:, :, d:])
         out.append(np.where(norm > 0, cov / safe, 0.0))
     return np.concatenate(out, axis=1)
 
