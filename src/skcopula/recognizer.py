@@ -62,6 +62,7 @@ from .dependence import _centred_midranks
 from .features import DependenceFeatures
 from .marginals import quantile_levels
 from .preprocessing import LowPassResampler
+from .templates import weighted_templates
 
 __all__ = ["CopulaRecognizer", "loo_ridge", "serial_lags"]
 
@@ -471,9 +472,7 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
             self.weights_[sl] = 1.0 / np.sqrt(max(norm, 1e-300) * len(self.view_slices))
         G = (F - self.mean_) * self.weights_
         counts = np.bincount(y, minlength=self.n_classes_).astype(np.float64)
-        templates = np.zeros((self.n_classes_, F.shape[1]))
-        np.add.at(templates, y, G)
-        templates /= counts[:, None]
+        templates = weighted_templates(G, y, self.n_classes_)  # eq. 9
         loo = _squared_distances(G, templates)
         own = counts[y]
         rows = np.arange(len(y))
