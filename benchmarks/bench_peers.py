@@ -50,7 +50,9 @@ template expert alone.
 
 ``--scale`` fits :class:`~skcopula.recognizer.CopulaRecognizer` on 1 250 to
 10 000 generated motions of 300 frames x 21 channels, each size in a fresh
-process, and prints the fit seconds and the peak resident memory of the
+process on one thread, and prints the fit seconds (wall clock, and the
+process's CPU time, which the load of other jobs on a shared machine
+barely moves: read linearity in it) and the peak resident memory of the
 process (input motions included).
 """
 
@@ -400,19 +402,32 @@ def _scale_child(n_motions):
     import resource
 
     X, y = _scale_data(n_motions)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     CopulaRecognizer().fit(X, y)
     seconds = time.perf_counter() - start
+    cpu = time.process_time() - cpu
     peak_kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    print(json.dumps({"n": n_motions, "seconds": seconds, "peak_mib": peak_kib / 1024}))
+    print(
+        json.dumps(
+            {
+                "n": n_motions,
+                "seconds": seconds,
+                "cpu": cpu,
+                "peak_mib": peak_kib / 1024,
+            }
+        )
+    )
     return 0
 
 
 def main_scale(sizes=(1250, 2500, 5000, 10000)):
     """Fit seconds and peak memory of CopulaRecognizer on 300 x 21 motions."""
     print("CopulaRecognizer().fit on n motions of 300 frames x 21 channels, 10 classes")
-    print("| motions | input MiB | fit s | s per 1000 motions | peak RSS MiB |")
-    print("|---|---|---|---|---|")
+    print(
+        "| motions | input MiB | fit s (wall) | CPU s | CPU s per 1000 motions "
+        "| peak RSS MiB |"
+    )
+    print("|---|---|---|---|---|---|")
     for n in sizes:
         out = subprocess.run(
             [sys.executable, __file__, "--scale-child", str(n)],
@@ -423,7 +438,7 @@ def main_scale(sizes=(1250, 2500, 5000, 10000)):
         r = json.loads(out.stdout.strip().splitlines()[-1])
         print(
             f"| {n} | {n * 300 * 21 * 8 / 2**20:.0f} | {r['seconds']:.1f} | "
-            f"{1000 * r['seconds'] / n:.2f} | {r['peak_mib']:.0f} |",
+            f"{r['cpu']:.1f} | {1000 * r['cpu'] / n:.2f} | {r['peak_mib']:.0f} |",
             flush=True,
         )
     return 0
