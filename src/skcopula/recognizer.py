@@ -1045,9 +1045,11 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         Ledoit-Wolf). Each is shifted by the median of the class's held-out
         training scores and divided by their pooled median absolute
         deviation, so 0 is a typical training motion of the class. Available
-        once :meth:`leave_one_out_distances` has run on the training
-        motions, as :class:`~skcopula.rejection.OpenSetClassifier` (and
-        ``reject_rate``) does in ``fit``.
+        once :meth:`leave_one_out_unknown_distances` has run on the training
+        motions of this fitted model, as
+        :class:`~skcopula.rejection.OpenSetClassifier` (and ``reject_rate``)
+        does in ``fit``; the rejection thresholds the score of a motion's
+        recognised class (that of its largest decision).
 
         Parameters
         ----------
