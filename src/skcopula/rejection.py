@@ -460,8 +460,8 @@ class OpenSetClassifier(
     estimate of a class's centre than of its scale from an arbitrary zero:
     on the seven recordings of ``benchmarks/bench_openset.py``,
     :class:`~skcopula.CopulaRecognizer`'s decisions at ``reject_rate=0.05``
-    rejected 1.9-8.8% of the known test motions with this rule and
-    2.4-11.7% with the scale rule.
+    rejected 1.9-9.0% of the known test motions with this rule and
+    2.4-11.2% with the scale rule.
 
     One training motion per class. When no class has a held-out score, the
     threshold of class ``k`` is the least score of its training motions to
