@@ -734,3 +734,35 @@ def test_recognizer_reject_rate_survives_save_and_load(tmp_path):
     loaded = load_model(path)
     np.testing.assert_allclose(loaded.unknown_score(X), model.unknown_score(X))
     np.testing.assert_array_equal(loaded.predict(X), model.predict(X))
+
+
+def test_recognizer_reject_rate_one_motion_per_class_fallback():
+    """One motion per class: the nearest-other fallback on the unknown distances."""
+    X, y = _motions(1)
+    model = CopulaRecognizer(reject_rate=0.05).fit(X, y)
+    assert model.open_set_.threshold_sources_.tolist() == ["nearest_other"] * 4
+    U = model.open_set_.estimator_.unknown_distances(X)
+    U[np.arange(4), np.arange(4)] = np.inf
+    np.testing.assert_allclose(model.open_set_.thresholds_, U.min(axis=1))
+    np.testing.assert_array_equal(model.predict(X), y)
+
+
+def test_recognizer_reject_rate_two_classes():
+    """Two classes (a one-column decision): rejection still by the unknown score."""
+    X, y = _motions(6)
+    two = y < 2
+    Xt = [x for x, t in zip(X, two, strict=True) if t]
+    model = CopulaRecognizer(reject_rate=0.1).fit(Xt, y[two])
+    score = model.unknown_score(X)
+    np.testing.assert_array_equal(score > 1, model.predict(X) == -1)
+    assert np.mean(score[~two] > 1) > np.mean(score[two] > 1)
+
+
+def test_recognizer_leave_one_out_unknown_distances_reuse_the_fitted_model():
+    """A model fitted on the motions keeps its fit (no refit) and its state."""
+    X, y = _motions(5)
+    model = CopulaRecognizer().fit(X, y)
+    pipeline = model.pipeline_
+    model.leave_one_out_unknown_distances(X, y)
+    assert model.pipeline_ is pipeline
+    assert model.unknown_distances(X).shape == (len(X), 4)
