@@ -40,14 +40,6 @@ other ``n_points``, a low-pass filter) on every panel set, over the first
 ``--folds`` inverted folds (3 unless given: the folds the defaults were
 chosen on).
 
-``--open-set`` prints the held-out-class protocol instead
-(:class:`~skcopula.model_selection.HeldOutClassSplit`, one class never
-trains and its motions must be rejected): open-set accuracy
-(:func:`~skcopula.model_selection.open_set_accuracy`) and the rejection
-rates of unknown and of known motions, for
-``CopulaRecognizer(reject_rate=0.05)`` with both experts and with the
-template expert alone.
-
 ``--scale`` fits :class:`~skcopula.recognizer.CopulaRecognizer` on 1 250 to
 10 000 generated motions of 300 frames x 21 channels, each size in a fresh
 process on one thread, and prints the fit seconds (wall clock, and the
@@ -215,9 +207,6 @@ def main(argv=None):
     parser.add_argument(
         "--ablation", action="store_true", help="the table behind the defaults"
     )
-    parser.add_argument(
-        "--open-set", action="store_true", help="the held-out-class protocol"
-    )
     parser.add_argument("--scale-child", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.scale_child:
@@ -226,8 +215,6 @@ def main(argv=None):
         return main_scale()
     if args.ablation:
         return main_ablation(args.folds or 3)
-    if args.open_set:
-        return main_open_set(args.datasets, args.folds or 10)
     args.folds = args.folds or 10
     methods = [m.strip() for m in args.methods.split(",")]
     unknown = [m for m in methods if m not in METHODS]
@@ -329,59 +316,6 @@ def main_ablation(n_folds):
             + f" | {np.mean(rates):.1f} |",
             flush=True,
         )
-    return 0
-
-
-OPEN_SET = {
-    "CopulaRecognizer, reject_rate=0.05": {"reject_rate": 0.05},
-    "template expert only, reject_rate=0.05": {
-        "reject_rate": 0.05,
-        "experts": ("template",),
-    },
-}
-
-
-def main_open_set(datasets, n_folds):
-    """Open-set accuracy and rejection rates under the held-out-class protocol."""
-    from skcopula.model_selection import HeldOutClassSplit, open_set_accuracy
-
-    print(f"held-out-class protocol (1 unknown class), {n_folds} folds; means\n")
-    print(
-        "| dataset | method | open-set accuracy | unknown rejected | known rejected |"
-    )
-    print("|---|---|---|---|---|")
-    for name in datasets.split(","):
-        if name not in PANEL or (data := load(name)) is None:
-            continue
-        X, y = data
-        cv = HeldOutClassSplit(n_splits=10, n_unknown_classes=1)
-        splits = [s for _, s in zip(range(n_folds), cv.split(X, y), strict=False)]
-        for method, params in OPEN_SET.items():
-            acc, unknown, known = [], [], []
-            for train, test in splits:
-                with warnings.catch_warnings():
-                    warnings.simplefilter("ignore")
-                    model = CopulaRecognizer(**params).fit(
-                        [X[i] for i in train], y[train]
-                    )
-                    pred = np.asarray(model.predict([X[i] for i in test]), dtype=object)
-                is_known = np.isin(y[test], model.classes_)
-                rejected = pred == model.unknown_label_
-                acc.append(
-                    open_set_accuracy(
-                        y[test].astype(object),
-                        pred,
-                        known_classes=model.classes_,
-                        unknown_label=model.unknown_label_,
-                    )
-                )
-                unknown.append(rejected[~is_known].mean())
-                known.append(rejected[is_known].mean())
-            print(
-                f"| {name} | {method} | {100 * np.mean(acc):.1f}% | "
-                f"{100 * np.mean(unknown):.1f}% | {100 * np.mean(known):.1f}% |",
-                flush=True,
-            )
     return 0
 
 

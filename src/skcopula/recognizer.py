@@ -617,10 +617,13 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     reject_rate : float in [0, 1) or None, default=None
         With a number, open-set rejection: the model is wrapped in
         :class:`~skcopula.rejection.OpenSetClassifier` with this
-        false-rejection rate, its held-out scores being minus the pooled
-        leave-one-out decisions (:meth:`leave_one_out_distances`), and
-        ``predict`` gives ``unknown_label_`` to a rejected motion. None
-        rejects nothing.
+        false-rejection rate, which thresholds :meth:`unknown_distances`
+        (minus the decision plus a shared-covariance Mahalanobis distance
+        in the feature table) on their closed-form held-out values
+        (:meth:`leave_one_out_unknown_distances`), and ``predict`` gives
+        ``unknown_label_`` to a rejected motion. The class of a motion that
+        is not rejected is that of ``reject_rate=None``. None rejects
+        nothing.
 
     Attributes
     ----------
