@@ -421,6 +421,22 @@ def _fit_temperature(decision, y_index):
     return float(np.exp(result.x))
 
 
+def _view_weights(F, view_slices):
+    """Mean of the features and a weight per column: views of equal mean square.
+
+    Every view's columns get ``1 / sqrt(n_views * e)``, ``e`` the mean over
+    the motions of the squared norm of the view's centred features, so that
+    every view weighs the same in a squared distance of weighted features.
+    """
+    mean = F.mean(axis=0)
+    weights = np.ones(F.shape[1])
+    for sl in view_slices:
+        centred = F[:, sl] - mean[sl]
+        norm = np.mean(np.einsum("ij,ij->i", centred, centred))
+        weights[sl] = 1.0 / np.sqrt(max(norm, 1e-300) * len(view_slices))
+    return mean, weights
+
+
 def _squared_distances(G, templates):
     """Squared Euclidean distances of the rows of G to every template."""
     d = (
@@ -465,12 +481,7 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         return coef, intercept, loo
 
     def _templates(self, F, y):
-        self.mean_ = F.mean(axis=0)
-        self.weights_ = np.ones(F.shape[1])
-        for sl in self.view_slices:
-            centred = F[:, sl] - self.mean_[sl]
-            norm = np.mean(np.einsum("ij,ij->i", centred, centred))
-            self.weights_[sl] = 1.0 / np.sqrt(max(norm, 1e-300) * len(self.view_slices))
+        self.mean_, self.weights_ = _view_weights(F, self.view_slices)
         G = (F - self.mean_) * self.weights_
         counts = np.bincount(y, minlength=self.n_classes_).astype(np.float64)
         templates = weighted_templates(G, y, self.n_classes_)  # eq. 9
@@ -994,9 +1005,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
             return True
         y_index = np.searchsorted(self.classes_, y)
         G = (F - vote.mean_) * vote.weights_
-        means = np.zeros_like(vote.templates_)
-        np.add.at(means, y_index, G)
-        means /= np.bincount(y_index, minlength=len(means))[:, None]
+        means = weighted_templates(G, y_index, len(vote.templates_))
         return bool(np.allclose(means, vote.templates_, rtol=1e-7, atol=1e-9))
 
     def _standardised(self, F):
@@ -1011,12 +1020,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         vote = self.pipeline_[-1]
         y_index = np.searchsorted(self.classes_, y)
         n_classes = len(self.classes_)
-        mean = F.mean(axis=0)
-        weights = np.ones(F.shape[1])
-        for sl in self.view_slices_:
-            centred = F[:, sl] - mean[sl]
-            norm = np.mean(np.einsum("ij,ij->i", centred, centred))
-            weights[sl] = 1.0 / np.sqrt(max(norm, 1e-300) * len(self.view_slices_))
+        mean, weights = _view_weights(F, self.view_slices_)
         self._unknown_state = {"mean": mean, "weights": weights}
         mahalanobis = _SharedCovariance(self._standardised(F), y_index)
         rows = np.arange(len(y_index))

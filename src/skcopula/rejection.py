@@ -33,7 +33,7 @@ from ._compat import (
 )
 from ._persistence import VersionedPickleMixin
 from ._sequences import check_sequence_labels
-from .templates import resolve_unknown_label, with_unknown
+from .templates import resolve_unknown_label, weighted_templates, with_unknown
 
 __all__ = ["OpenSetClassifier"]
 
@@ -218,9 +218,7 @@ class _SharedCovariance:
         n, p = Z.shape
         n_classes = int(y_encoded.max()) + 1
         counts = np.bincount(y_encoded, minlength=n_classes)
-        means = np.zeros((n_classes, p))
-        np.add.at(means, y_encoded, Z)
-        self.means_ = means / np.maximum(counts, 1)[:, None]
+        self.means_ = weighted_templates(Z, y_encoded, n_classes)
         R = Z - self.means_[y_encoded]
         mu = float(np.einsum("ij,ij->", R, R)) / (n * p)
         if mu > 0:
