@@ -16,9 +16,13 @@ marginals (Sklar's theorem splits a distribution into both):
     of the motion later (which channel leads which), with the same-time
     rho of the positions (``DependenceFeatures(lags=(0.1, 0.25))``).
 ``"autocorrelation"``
-    Spearman's rho of every channel and velocity with itself 1/64, 1/32,
-    1/16, 1/8, 1/4 and 1/2 of the motion later (the serial copula: how
-    smooth, how periodic, at six time scales).
+    Spearman's rho of every channel and velocity with itself 1, 2, 4, ...
+    frames later, up to half the motion (the serial copula: how smooth,
+    how periodic, at every octave of time scales). This view sees the
+    motions at their own time resolution: re-sampled to the median length
+    of the training motions (at least ``n_points``, at most 256 frames),
+    not to ``n_points``, so that the fine time scales of long recordings
+    are not lost.
 ``"quantiles"``
     Five quantiles of every channel and of every velocity over the whole
     motion (:func:`skcopula.marginals.marginal_quantiles`).
@@ -47,20 +51,22 @@ from numbers import Integral, Real
 import numpy as np
 from scipy.optimize import minimize_scalar
 from scipy.special import log_softmax, softmax
-from scipy.stats import rankdata
 from sklearn import get_config
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
 from sklearn.pipeline import Pipeline
 from sklearn.preprocessing import LabelEncoder
+from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
 from ._persistence import VersionedPickleMixin
 from ._sequences import check_sequence_labels, mark_time_major, validate_motions
+from .dependence import _centred_midranks
 from .features import DependenceFeatures
 from .marginals import quantile_levels
 from .preprocessing import LowPassResampler
+from .templates import weighted_templates
 
-__all__ = ["CopulaRecognizer", "loo_ridge"]
+__all__ = ["CopulaRecognizer", "loo_ridge", "serial_lags"]
 
 #: The views, in the order of the feature table.
 VIEWS = (
@@ -75,8 +81,8 @@ VIEWS = (
 EXPERTS = ("ridge", "template")
 #: Lags of the "lagged" view, fractions of the motion length.
 LAGS = (0.1, 0.25)
-#: Lags of the "autocorrelation" view, fractions of the motion length.
-AUTOCORRELATION_LAGS = (1 / 64, 1 / 32, 1 / 16, 1 / 8, 1 / 4, 1 / 2)
+#: Longest re-sampled length of the "autocorrelation" view (frames).
+SERIAL_MAX_POINTS = 256
 #: Time scales of the "increments" view, fractions of the motion length.
 INCREMENT_SCALES = (1 / 64, 1 / 16, 1 / 4)
 #: Segments (pyramid levels) of the "segments" view.
@@ -141,22 +147,47 @@ def _increments(Z):
     return np.concatenate([(Z[:, d:] - Z[:, :-d])[:, -T:] for d in steps], axis=2)
 
 
-def _rank_autocorrelation(V):
-    """Serial rank correlation of every channel at every lag.
+def serial_lags(n_frames):
+    """Lags of the "autocorrelation" view: 1, 2, 4, ... up to ``n_frames / 2``.
+
+    Parameters
+    ----------
+    n_frames : int
+        Frames of the re-sampled motions (at least 2).
+
+    Returns
+    -------
+    lags : tuple of int
+
+    Examples
+    --------
+    >>> from skcopula.recognizer import serial_lags
+    >>> serial_lags(64), serial_lags(206)
+    ((1, 2, 4, 8, 16, 32), (1, 2, 4, 8, 16, 32, 64))
+    """
+    return tuple(2**k for k in range(int(np.log2(n_frames / 2.0)) + 1))
+
+
+def _serial_points(lengths, n_points):
+    """Re-sampled length of the "autocorrelation" view, from training lengths."""
+    median = int(np.rint(np.median(lengths)))
+    return int(np.clip(median, n_points, max(n_points, SERIAL_MAX_POINTS)))
+
+
+def _rank_autocorrelation(V, lags):
+    """Serial rank correlation of every channel at every lag (in frames).
 
     With ``c`` the centred mid-ranks of a channel over the whole motion,
     ``r_d = sum_t c[t] c[t + d] / sum_t c[t]^2`` (the classic rank
     autocorrelation coefficient: one ranking per channel serves every lag);
     a constant channel has 0.
     """
-    T = V.shape[1]
-    c = rankdata(V, axis=1) - (T + 1) / 2.0
-    norm = np.einsum("ntc,ntc->nc", c, c)
+    c = _centred_midranks(V)  # (n, channels, frames)
+    norm = np.einsum("nct,nct->nc", c, c)
     safe = np.where(norm > 0, norm, 1.0)
     out = []
-    for lag in AUTOCORRELATION_LAGS:
-        d = max(1, int(np.rint(lag * T)))
-        cov = np.einsum("ntc,ntc->nc", c[:, :-d], c[:, d:])
+    for d in lags:
+        cov = np.einsum("nct,nct->nc", c[:, :, :-d], c[:, :, d:])
         out.append(np.where(norm > 0, cov / safe, 0.0))
     return np.concatenate(out, axis=1)
 
@@ -178,33 +209,35 @@ def _quantile_names(channels, n_quantiles, tag):
 
 
 class _CopulaViews(TransformerMixin, BaseEstimator):
-    """Equal-length motions ``(n, T, m)`` -> the feature table of the views.
+    """Validated motions of any lengths -> the feature table of the views.
 
-    Fitted ``view_slices_`` give each view's columns, ``scale_`` divides the
+    Motions are re-sampled to ``n_points`` frames (``resampler_``) for every
+    view but ``"autocorrelation"``, which sees them re-sampled to
+    ``serial_points_`` frames (``serial_resampler_``: the median training
+    length, see :func:`_serial_points`), at lags ``serial_lags_``. Fitted
+    ``view_slices_`` give each view's columns, ``scale_`` divides the
     quantile columns by their channel's spread in training (dependence
     columns are rank correlations in [-1, 1] and stay as they are).
     """
 
-    def __init__(self, views=VIEWS):
+    def __init__(self, views=VIEWS, n_points=64, cutoff=None):
         self.views = views
+        self.n_points = n_points
+        self.cutoff = cutoff
 
-    def _dependence(self):
-        return DependenceFeatures(time_channel=True, velocity=True)
-
-    def _lagged(self):
-        return DependenceFeatures(lags=LAGS)
-
-    def _raw(self, Z):
-        """Unscaled features of a batch, view by view."""
+    def _raw(self, motions):
+        """Unscaled features of a batch of motions, view by view."""
         blocks = []
-        Z = mark_time_major(Z)  # re-sampled motions: 64 frames may be < channels
+        # re-sampled motions: 64 frames may be fewer than the channels
+        Z = mark_time_major(self.resampler_.transform(motions))
         for view in self.views:
             if view == "dependence":
                 blocks.append(self.dependence_.transform(Z))
             elif view == "lagged":
                 blocks.append(self.lagged_.transform(Z))
             elif view == "autocorrelation":
-                blocks.append(_rank_autocorrelation(_velocity(Z)))
+                S = self.serial_resampler_.transform(motions)
+                blocks.append(_rank_autocorrelation(_velocity(S), self.serial_lags_))
             elif view == "quantiles":
                 q = _quantiles(_velocity(Z), N_QUANTILES)
                 blocks.append(q.reshape(len(Z), -1))
@@ -225,8 +258,8 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
                 names.extend(self.lagged_.get_feature_names_out(channels))
             elif view == "autocorrelation":
                 names.extend(
-                    f"rho[{c}->{c}]@lag{lag:g}"
-                    for lag in AUTOCORRELATION_LAGS
+                    f"rho[{c}->{c}]@lag{lag}/{self.serial_points_}"
+                    for lag in self.serial_lags_
                     for c in velocity
                 )
             elif view == "quantiles":
@@ -256,7 +289,7 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
             elif view == "lagged":
                 width = self.lagged_.n_features_out_
             elif view == "autocorrelation":
-                width = len(AUTOCORRELATION_LAGS) * 2 * m
+                width = len(self.serial_lags_) * 2 * m
             elif view == "quantiles":
                 width = 2 * m * N_QUANTILES
                 cols = np.arange(start, start + width).reshape(2 * m, -1)
@@ -275,23 +308,30 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
             start += width
         self.n_features_out_ = start
 
-    def _unscaled(self, Z):
-        out = np.empty((len(Z), self.n_features_out_))
-        for batch in _batches(len(Z), self.n_features_out_):
-            out[batch] = self._raw(Z[batch])
+    def _unscaled(self, motions):
+        out = np.empty((len(motions), self.n_features_out_))
+        for batch in _batches(len(motions), self.n_features_out_):
+            out[batch] = self._raw(motions[batch])
         return out
 
-    def fit_transform(self, Z, y=None):
-        Z = np.asarray(Z, dtype=np.float64)
-        m = Z.shape[2]
+    def _resampler(self, n_points):
+        return LowPassResampler(n_points=n_points, cutoff=self.cutoff, method="linear")
+
+    def fit_transform(self, motions, y=None):
+        m = motions[0].shape[1]
         self.n_features_in_ = m
-        marked = mark_time_major(Z)
+        self.resampler_ = self._resampler(self.n_points).fit(motions[:1])
+        self.serial_points_ = _serial_points([len(x) for x in motions], self.n_points)
+        self.serial_lags_ = serial_lags(self.serial_points_)
+        self.serial_resampler_ = self._resampler(self.serial_points_).fit(motions[:1])
+        # The dependence views read the channel count and check the length.
+        first = mark_time_major(self.resampler_.transform(motions[:1]))
         self.dependence_ = DependenceFeatures(time_channel=True, velocity=True)
-        self.dependence_.fit(marked)
-        self.lagged_ = DependenceFeatures(lags=LAGS).fit(marked)
+        self.dependence_.fit(first)
+        self.lagged_ = DependenceFeatures(lags=LAGS).fit(first)
         self._layout(m)
         self.feature_names_out_ = self._names([f"ch{i}" for i in range(m)])
-        F = self._unscaled(Z)
+        F = self._unscaled(motions)
         # One spread per channel and view for the quantile columns (so that a
         # channel in millimetres and one in degrees weigh the same); the rank
         # correlations are on one scale already and are left as they are.
@@ -304,13 +344,13 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         F /= self.scale_  # in place: the table is the largest array of fit
         return F
 
-    def fit(self, Z, y=None):
-        self.fit_transform(Z)
+    def fit(self, motions, y=None):
+        self.fit_transform(motions)
         return self
 
-    def transform(self, Z):
+    def transform(self, motions):
         check_is_fitted(self)
-        F = self._unscaled(np.asarray(Z, dtype=np.float64))
+        F = self._unscaled(motions)
         F /= self.scale_
         return F
 
@@ -401,6 +441,22 @@ def _fit_temperature(decision, y_index):
     return float(np.exp(result.x))
 
 
+def _view_weights(F, view_slices):
+    """Mean of the features and a weight per column: views of equal mean square.
+
+    Every view's columns get ``1 / sqrt(n_views * e)``, ``e`` the mean over
+    the motions of the squared norm of the view's centred features, so that
+    every view weighs the same in a squared distance of weighted features.
+    """
+    mean = F.mean(axis=0)
+    weights = np.ones(F.shape[1])
+    for sl in view_slices:
+        centred = F[:, sl] - mean[sl]
+        norm = np.mean(np.einsum("ij,ij->i", centred, centred))
+        weights[sl] = 1.0 / np.sqrt(max(norm, 1e-300) * len(view_slices))
+    return mean, weights
+
+
 def _squared_distances(G, templates):
     """Squared Euclidean distances of the rows of G to every template."""
     d = (
@@ -445,17 +501,10 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         return coef, intercept, loo
 
     def _templates(self, F, y):
-        self.mean_ = F.mean(axis=0)
-        self.weights_ = np.ones(F.shape[1])
-        for sl in self.view_slices:
-            centred = F[:, sl] - self.mean_[sl]
-            norm = np.mean(np.einsum("ij,ij->i", centred, centred))
-            self.weights_[sl] = 1.0 / np.sqrt(max(norm, 1e-300) * len(self.view_slices))
+        self.mean_, self.weights_ = _view_weights(F, self.view_slices)
         G = (F - self.mean_) * self.weights_
         counts = np.bincount(y, minlength=self.n_classes_).astype(np.float64)
-        templates = np.zeros((self.n_classes_, F.shape[1]))
-        np.add.at(templates, y, G)
-        templates /= counts[:, None]
+        templates = weighted_templates(G, y, self.n_classes_)  # eq. 9
         loo = _squared_distances(G, templates)
         own = counts[y]
         rows = np.arange(len(y))
@@ -551,8 +600,10 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     frames (linear interpolation, after an optional low-pass filter) and
     described by six views (see the module documentation): rank
     correlations of channels, velocities and time (``"dependence"``),
-    lead-lag rank correlations (``"lagged"``), rank autocorrelations at six
-    lags (``"autocorrelation"``), marginal quantiles of channels
+    lead-lag rank correlations (``"lagged"``), rank autocorrelations at
+    lags of 1, 2, 4, ... frames (``"autocorrelation"``, on the motions
+    re-sampled to their median training length instead, between
+    ``n_points`` and 256 frames), marginal quantiles of channels
     and velocities over the whole motion (``"quantiles"``) and per half and
     quarter (``"segments"``), and quantiles of increments at three time
     scales (``"increments"``). Two experts judge the features:
@@ -571,7 +622,8 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     templates with two motions per class and on the ridge votes with more.
     The defaults were chosen once on a panel of seven public recording sets
     (``docs/recognizer.md`` gives the evidence); everything that depends on
-    the data (penalties, temperatures) is chosen in ``fit`` from the
+    the data (penalties, temperatures, the resolution of the
+    autocorrelation view) is chosen in ``fit`` from the
     training motions alone.
 
     Parameters
@@ -596,10 +648,13 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     reject_rate : float in [0, 1) or None, default=None
         With a number, open-set rejection: the model is wrapped in
         :class:`~skcopula.rejection.OpenSetClassifier` with this
-        false-rejection rate, its held-out scores being minus the pooled
-        leave-one-out decisions (:meth:`leave_one_out_distances`), and
-        ``predict`` gives ``unknown_label_`` to a rejected motion. None
-        rejects nothing.
+        false-rejection rate, which thresholds :meth:`unknown_distances`
+        (minus the decision plus a shared-covariance Mahalanobis distance
+        in the feature table) on their closed-form held-out values
+        (:meth:`leave_one_out_unknown_distances`), and ``predict`` gives
+        ``unknown_label_`` to a rejected motion. The class of a motion that
+        is not rejected is that of ``reject_rate=None``. None rejects
+        nothing.
 
     Attributes
     ----------
@@ -610,14 +665,18 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     feature_names_in_ : ndarray of shape (n_features_in_,)
         Channel names, when ``fit`` was given DataFrames with string columns.
     pipeline_ : Pipeline
-        The fitted internal pipeline: ``("resample", LowPassResampler)``,
-        ``("views", ...)`` (motions to the feature table), ``("vote", ...)``
-        (the pooled experts, decisions by class index).
+        The fitted internal pipeline: ``("views", ...)`` (motions to the
+        feature table: its ``resampler_`` and ``serial_resampler_`` are the
+        two fitted :class:`~skcopula.LowPassResampler`, ``serial_points_``
+        and ``serial_lags_`` the resolution and lags of the autocorrelation
+        view) and ``("vote", ...)`` (the pooled experts, decisions by class
+        index).
     feature_names_out_ : ndarray of str of shape (n_features_out,)
         Names of the features (``rho[a,b]@1.1``, ``rho[a->b]@lag0.1@1.1``,
         ``q50[d(a)]``, ``q50[a]@4.2``, ``q10[inc0.25(a)]``; see
         :class:`~skcopula.DependenceFeatures` for the rank-correlation
-        names; ``rho[a->a]@lag0.125`` is a rank autocorrelation).
+        names; ``rho[a->a]@lag4/206`` is a rank autocorrelation at a lag of
+        4 frames of motions re-sampled to 206).
     view_slices_ : list of slice
         Columns of each view in the feature table, in the order of ``views``.
     alpha_ : list of float
@@ -653,12 +712,13 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
 
     The features are computed in batches of at most 256 motions and about
     16 MiB of working memory. ``predict``, ``decision_function``,
-    ``predict_proba`` and ``unknown_score`` run the whole pipeline batch by
-    batch (and the vote motion by motion), so their extra memory is about
-    one batch's whatever the number of motions (below the input's size from
-    a few hundred motions of 300 x 21 on), and the decision of a motion does
-    not depend on the motions predicted with it, bit for bit. ``fit`` holds
-    the feature table (``n_motions x n_features_out`` floats). ``sample_weight`` is not supported. With two classes
+    ``predict_proba``, ``unknown_score`` and ``unknown_distances`` run the
+    views batch by batch (and the vote motion by motion), so their extra
+    memory is about one batch's whatever the number of motions (below the
+    input's size from a few hundred motions of 300 x 21 on), and the
+    decision of a motion does not depend on the motions predicted with it,
+    bit for bit. ``fit`` holds the feature table (``n_motions x
+    n_features_out`` floats). ``sample_weight`` is not supported. With two classes
     ``decision_function`` has one column (positive for ``classes_[1]``), as
     in scikit-learn.
 
@@ -771,18 +831,15 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
             )
         self.classes_ = encoder.classes_
         y_index = encoder.transform(y)
-        resampler = LowPassResampler(
-            n_points=self.n_points, cutoff=self.cutoff, method="linear"
+        copula_views = _CopulaViews(
+            views=views, n_points=self.n_points, cutoff=self.cutoff
         )
-        copula_views = _CopulaViews(views=views)
-        F = copula_views.fit_transform(resampler.fit_transform(motions))
+        F = copula_views.fit_transform(motions)
         vote = _PooledVote(
             view_slices=copula_views.view_slices_, alphas=alphas, experts=experts
         )
         vote.fit(F, y_index)
-        self.pipeline_ = Pipeline(
-            [("resample", resampler), ("views", copula_views), ("vote", vote)]
-        )
+        self.pipeline_ = Pipeline([("views", copula_views), ("vote", vote)])
         channels = getattr(self, "feature_names_in_", None)
         if channels is not None:
             self.feature_names_out_ = copula_views._names([str(c) for c in channels])
@@ -839,25 +896,32 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         scores = -vote.loo_decision_[np.arange(len(y_index)), y_index]
         return np.where(vote.held_out_, scores, np.inf)
 
-    def _decision(self, X):
-        """Pooled decisions ``(n, n_classes)``, computed batch by batch.
+    def _batched(self, X, score, per_motion):
+        """``score(features)`` of the motions of X, a batch at a time.
 
-        Re-sampling and views run on one batch of motions at a time
-        (:func:`_batches`) and the vote on one motion at a time, so neither a
-        re-sampled copy of the input nor the feature table of all motions is
-        held, and the decision of a motion does not depend on the motions
-        predicted with it, bit for bit (the rounding of a matrix product
-        depends on its number of rows).
+        Views run on one batch of motions at a time (:func:`_batches`), so no
+        re-sampled copy of the input or feature table of all motions is held;
+        with ``per_motion`` ``score`` gets one motion's features at a time, so
+        that its value does not depend on the motions scored with it, bit for
+        bit (the rounding of a matrix product depends on its number of rows).
         """
         check_is_fitted(self, "pipeline_")
         motions = validate_motions(self, X, reset=False)
-        resample, views, vote = (step for _, step in self.pipeline_.steps)
+        views = self.pipeline_["views"]
         out = np.empty((len(motions), len(self.classes_)))
         for batch in _batches(len(motions), views.n_features_out_):
-            F = views.transform(resample.transform(motions[batch]))
+            F = views.transform(motions[batch])
+            if not per_motion:
+                out[batch] = score(F)
+                continue
             for i in range(len(F)):
-                out[batch.start + i] = vote.decision_function(F[i : i + 1])[0]
+                out[batch.start + i] = score(F[i : i + 1])[0]
         return out
+
+    def _decision(self, X):
+        """Pooled decisions ``(n, n_classes)``, batch by batch, motion by motion."""
+        check_is_fitted(self, "pipeline_")
+        return self._batched(X, self.pipeline_["vote"].decision_function, True)
 
     def decision_function(self, X):
         """Pooled decision of the experts, one column per class.
@@ -931,3 +995,140 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         tags.input_tags.two_d_array = False
         tags.input_tags.three_d_array = True
         return tags
+
+    # ------------------------------------------------------------------
+    # Unknown-ness (open-set rejection)
+
+    def leave_one_out_unknown_distances(self, X, y, sample_weight=None):
+        """Held-out unknown score of every training motion to its own class.
+
+        The score of :meth:`unknown_distances` (lower is closer) of motion
+        ``i`` to its class by a model that did not see it: its pooled
+        leave-one-out decision and its leave-one-out Mahalanobis distance
+        to its class mean, both in closed form; ``inf`` for the motion of a
+        class of one motion, which has none.
+        :class:`~skcopula.rejection.OpenSetClassifier` sets its thresholds
+        on these (rather than on :meth:`leave_one_out_distances`) and
+        thresholds :meth:`unknown_distances`. A model already fitted on
+        ``(X, y)`` (as the rejection piece's is) keeps what
+        :meth:`unknown_distances` needs; otherwise a copy is fitted on them
+        here.
+
+        Parameters
+        ----------
+        X : collection of motions
+            Training motions.
+        y : array-like of shape (n_motions,)
+            Their labels.
+        sample_weight : None
+            Not supported; must be None.
+
+        Returns
+        -------
+        scores : ndarray of shape (n_motions,)
+        """
+        if sample_weight is not None:
+            raise ValueError("CopulaRecognizer does not support sample_weight.")
+        y = np.asarray(y)
+        model, F = self, None
+        if hasattr(self, "pipeline_"):
+            F = self.pipeline_[:-1].transform(validate_motions(self, X, reset=False))
+        if F is None or not self._trained_on(F, y):
+            model = clone(self).set_params(reject_rate=None).fit(X, y)
+            F = model.pipeline_[:-1].transform(validate_motions(model, X, reset=False))
+        return model._fit_unknown(F, y)
+
+    def _trained_on(self, F, y):
+        """Whether this model was fitted on the motions of features ``F``, ``y``.
+
+        Their number, the classes and (with the template expert) the class
+        templates must agree.
+        """
+        vote = self.pipeline_[-1]
+        if len(y) != vote.loo_decision_.shape[0]:
+            return False
+        if not np.array_equal(np.unique(y), self.classes_):
+            return False
+        if not hasattr(vote, "templates_"):
+            return True
+        y_index = np.searchsorted(self.classes_, y)
+        G = (F - vote.mean_) * vote.weights_
+        means = weighted_templates(G, y_index, len(vote.templates_))
+        return bool(np.allclose(means, vote.templates_, rtol=1e-7, atol=1e-9))
+
+    def _standardised(self, F):
+        """Features centred and every view weighted to the same mean square."""
+        state = self._unknown_state
+        return (F - state["mean"]) * state["weights"]
+
+    def _fit_unknown(self, F, y):
+        """Fit the unknown score on the training features; held-out scores."""
+        from .rejection import _class_locations, _SharedCovariance
+
+        vote = self.pipeline_[-1]
+        y_index = np.searchsorted(self.classes_, y)
+        n_classes = len(self.classes_)
+        mean, weights = _view_weights(F, self.view_slices_)
+        self._unknown_state = {"mean": mean, "weights": weights}
+        mahalanobis = _SharedCovariance(self._standardised(F), y_index)
+        rows = np.arange(len(y_index))
+        decision = -vote.loo_decision_[rows, y_index]
+        decision = np.where(vote.held_out_, decision, np.nan)
+        parts = []
+        for name, held in (
+            ("decision", decision),
+            ("mahalanobis", mahalanobis.held_out_),
+        ):
+            locations, spread, _ = _class_locations(held, y_index, n_classes)
+            self._unknown_state[name] = (locations, spread)
+            parts.append((held - locations[y_index]) / spread)
+        self._unknown_state["model"] = mahalanobis.state()
+        held_out = parts[0] + parts[1]
+        return np.where(np.isfinite(held_out), held_out, np.inf)
+
+    def _has_unknown_state(self):
+        return hasattr(self, "_unknown_state")
+
+    @available_if(_has_unknown_state)
+    def unknown_distances(self, X):
+        """Unknown-ness of every motion to every class; lower is closer.
+
+        The sum of two standardised scores of the motion to class ``k``:
+        minus its pooled decision, and its squared Mahalanobis distance to
+        the class mean in the feature table (every view weighted to the same
+        mean square, one covariance of the within-class residuals shrunk by
+        Ledoit-Wolf). Each is shifted by the median of the class's held-out
+        training scores and divided by their pooled median absolute
+        deviation, so 0 is a typical training motion of the class. Available
+        once :meth:`leave_one_out_unknown_distances` has run on the training
+        motions of this fitted model, as
+        :class:`~skcopula.rejection.OpenSetClassifier` (and ``reject_rate``)
+        does in ``fit``; the rejection thresholds the score of a motion's
+        recognised class (that of its largest decision).
+
+        Parameters
+        ----------
+        X : collection of motions
+
+        Returns
+        -------
+        scores : ndarray of shape (n_motions, n_classes)
+        """
+        from .rejection import _SharedCovariance
+
+        state = self._unknown_state
+        (dl, ds), (ml, ms) = state["decision"], state["mahalanobis"]
+        vote = self.pipeline_[-1]
+
+        def score(F):
+            # The decisions as _decision computes them (motion by motion);
+            # the distances a batch at a time (matrix products).
+            decision = np.concatenate(
+                [vote.decision_function(F[i : i + 1]) for i in range(len(F))]
+            )
+            distances = _SharedCovariance.distances_of(
+                state["model"], self._standardised(F)
+            )
+            return (-decision - dl) / ds + (distances - ml) / ms
+
+        return self._batched(X, score, False)
