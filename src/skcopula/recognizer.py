@@ -94,24 +94,27 @@ N_SEGMENT_QUANTILES = 3
 DEFAULT_ALPHAS = tuple(float(a) for a in np.logspace(-2, 4, 13))
 #: Motions per batch when features are computed (bounds the memory).
 _BATCH = 256
-#: Working memory of one batch (bytes): the feature table of a batch and the
-#: temporaries of its views are about ``_BATCH_COPIES`` tables of its size
-#: (measured with tracemalloc), which must fit in ``_BATCH_BYTES``.
+#: Working memory of one batch (bytes): the features of a batch and the
+#: temporaries of its views (of its re-sampled frames, velocities and ranks)
+#: are about ``_BATCH_COPIES`` copies of its features and of its re-sampled
+#: positions and velocities (measured with tracemalloc); they must fit in
+#: ``_BATCH_BYTES``.
 _BATCH_BYTES = 16 * 2**20
 _BATCH_COPIES = 8
 
 
-def _batches(n_motions, n_features):
-    """Slices of consecutive motions whose features fit in one batch.
+def _batches(n_motions, values_per_motion):
+    """Slices of consecutive motions whose working memory fits in one batch.
 
-    At most ``_BATCH`` motions, fewer when ``_BATCH_COPIES`` feature tables
-    of the batch would exceed ``_BATCH_BYTES`` (or scikit-learn's
-    ``working_memory``, :func:`sklearn.set_config`), at least one. Every
-    motion's features depend on that motion alone, so the batches change no
-    value.
+    At most ``_BATCH`` motions, fewer when ``_BATCH_COPIES`` times their
+    ``values_per_motion`` floats (features and re-sampled values) would
+    exceed ``_BATCH_BYTES`` (or scikit-learn's ``working_memory``,
+    :func:`sklearn.set_config`), at least one. Every motion's features
+    depend on that motion alone, so the batches change no value.
     """
     budget = min(_BATCH_BYTES, get_config()["working_memory"] * 2**20)
-    step = max(1, min(_BATCH, budget // (8 * _BATCH_COPIES * max(1, n_features))))
+    per_motion = 8 * _BATCH_COPIES * max(1, values_per_motion)
+    step = max(1, min(_BATCH, budget // per_motion))
     return [slice(s, min(s + step, n_motions)) for s in range(0, n_motions, step)]
 
 
@@ -308,9 +311,15 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
             start += width
         self.n_features_out_ = start
 
+    def _batches(self, n_motions):
+        """:func:`_batches` of the features and re-sampled values of a motion."""
+        frames = max(self.n_points, getattr(self, "serial_points_", 0))
+        values = self.n_features_out_ + frames * 2 * self.n_features_in_
+        return _batches(n_motions, values)
+
     def _unscaled(self, motions):
         out = np.empty((len(motions), self.n_features_out_))
-        for batch in _batches(len(motions), self.n_features_out_):
+        for batch in self._batches(len(motions)):
             out[batch] = self._raw(motions[batch])
         return out
 
@@ -909,7 +918,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         motions = validate_motions(self, X, reset=False)
         views = self.pipeline_["views"]
         out = np.empty((len(motions), len(self.classes_)))
-        for batch in _batches(len(motions), views.n_features_out_):
+        for batch in views._batches(len(motions)):
             F = views.transform(motions[batch])
             if not per_motion:
                 out[batch] = score(F)
