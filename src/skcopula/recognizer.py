@@ -51,6 +51,7 @@ from numbers import Integral, Real
 import numpy as np
 from scipy.optimize import minimize_scalar
 from scipy.special import log_softmax, softmax
+from sklearn import get_config
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
 from sklearn.pipeline import Pipeline
 from sklearn.preprocessing import LabelEncoder
@@ -93,6 +94,28 @@ N_SEGMENT_QUANTILES = 3
 DEFAULT_ALPHAS = tuple(float(a) for a in np.logspace(-2, 4, 13))
 #: Motions per batch when features are computed (bounds the memory).
 _BATCH = 256
+#: Working memory of one batch (bytes): the features of a batch and the
+#: temporaries of its views (of its re-sampled frames, velocities and ranks)
+#: are about ``_BATCH_COPIES`` copies of its features and of its re-sampled
+#: positions and velocities (measured with tracemalloc); they must fit in
+#: ``_BATCH_BYTES``.
+_BATCH_BYTES = 16 * 2**20
+_BATCH_COPIES = 8
+
+
+def _batches(n_motions, values_per_motion):
+    """Slices of consecutive motions whose working memory fits in one batch.
+
+    At most ``_BATCH`` motions, fewer when ``_BATCH_COPIES`` times their
+    ``values_per_motion`` floats (features and re-sampled values) would
+    exceed ``_BATCH_BYTES`` (or scikit-learn's ``working_memory``,
+    :func:`sklearn.set_config`), at least one. Every motion's features
+    depend on that motion alone, so the batches change no value.
+    """
+    budget = min(_BATCH_BYTES, get_config()["working_memory"] * 2**20)
+    per_motion = 8 * _BATCH_COPIES * max(1, values_per_motion)
+    step = max(1, min(_BATCH, budget // per_motion))
+    return [slice(s, min(s + step, n_motions)) for s in range(0, n_motions, step)]
 
 
 def _quantiles(V, n_quantiles):
@@ -288,10 +311,16 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
             start += width
         self.n_features_out_ = start
 
+    def _batches(self, n_motions):
+        """:func:`_batches` of the features and re-sampled values of a motion."""
+        frames = max(self.n_points, getattr(self, "serial_points_", 0))
+        values = self.n_features_out_ + frames * 2 * self.n_features_in_
+        return _batches(n_motions, values)
+
     def _unscaled(self, motions):
         out = np.empty((len(motions), self.n_features_out_))
-        for start in range(0, len(motions), _BATCH):
-            out[start : start + _BATCH] = self._raw(motions[start : start + _BATCH])
+        for batch in self._batches(len(motions)):
+            out[batch] = self._raw(motions[batch])
         return out
 
     def _resampler(self, n_points):
@@ -690,9 +719,15 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     the ridge temperature is 1 (its targets are +-1) and the template
     temperature is the median squared distance between templates.
 
-    The features are computed in batches of 256 motions, so memory grows
-    with the feature table (``n_motions x n_features_out`` floats), not with
-    the frames. ``sample_weight`` is not supported. With two classes
+    The features are computed in batches of at most 256 motions and about
+    16 MiB of working memory. ``predict``, ``decision_function``,
+    ``predict_proba``, ``unknown_score`` and ``unknown_distances`` run the
+    views batch by batch (and the vote motion by motion), so their extra
+    memory is about one batch's whatever the number of motions (below the
+    input's size from a few hundred motions of 300 x 21 on), and the
+    decision of a motion does not depend on the motions predicted with it,
+    bit for bit. ``fit`` holds the feature table (``n_motions x
+    n_features_out`` floats). ``sample_weight`` is not supported. With two classes
     ``decision_function`` has one column (positive for ``classes_[1]``), as
     in scikit-learn.
 
@@ -870,10 +905,32 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         scores = -vote.loo_decision_[np.arange(len(y_index)), y_index]
         return np.where(vote.held_out_, scores, np.inf)
 
-    def _decision(self, X):
+    def _batched(self, X, score, per_motion):
+        """``score(features)`` of the motions of X, a batch at a time.
+
+        Views run on one batch of motions at a time (:func:`_batches`), so no
+        re-sampled copy of the input or feature table of all motions is held;
+        with ``per_motion`` ``score`` gets one motion's features at a time, so
+        that its value does not depend on the motions scored with it, bit for
+        bit (the rounding of a matrix product depends on its number of rows).
+        """
         check_is_fitted(self, "pipeline_")
         motions = validate_motions(self, X, reset=False)
-        return self.pipeline_.decision_function(motions)
+        views = self.pipeline_["views"]
+        out = np.empty((len(motions), len(self.classes_)))
+        for batch in views._batches(len(motions)):
+            F = views.transform(motions[batch])
+            if not per_motion:
+                out[batch] = score(F)
+                continue
+            for i in range(len(F)):
+                out[batch.start + i] = score(F[i : i + 1])[0]
+        return out
+
+    def _decision(self, X):
+        """Pooled decisions ``(n, n_classes)``, batch by batch, motion by motion."""
+        check_is_fitted(self, "pipeline_")
+        return self._batched(X, self.pipeline_["vote"].decision_function, True)
 
     def decision_function(self, X):
         """Pooled decision of the experts, one column per class.
@@ -1069,10 +1126,18 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         from .rejection import _SharedCovariance
 
         state = self._unknown_state
-        F = self.pipeline_[:-1].transform(validate_motions(self, X, reset=False))
         (dl, ds), (ml, ms) = state["decision"], state["mahalanobis"]
-        decision = self.pipeline_[-1].decision_function(F)
-        distances = _SharedCovariance.distances_of(
-            state["model"], self._standardised(F)
-        )
-        return (-decision - dl) / ds + (distances - ml) / ms
+        vote = self.pipeline_[-1]
+
+        def score(F):
+            # The decisions as _decision computes them (motion by motion);
+            # the distances a batch at a time (matrix products).
+            decision = np.concatenate(
+                [vote.decision_function(F[i : i + 1]) for i in range(len(F))]
+            )
+            distances = _SharedCovariance.distances_of(
+                state["model"], self._standardised(F)
+            )
+            return (-decision - dl) / ds + (distances - ml) / ms
+
+        return self._batched(X, score, False)
