@@ -26,6 +26,7 @@ __all__ = [
     "check_sequence_labels",
     "mark_time_major",
     "motion_lengths",
+    "motion_slices",
     "n_channels",
     "validate_motions",
 ]
@@ -364,6 +365,39 @@ def motion_lengths(motions):
     if isinstance(motions, np.ndarray):
         return np.full(motions.shape[0], motions.shape[1], dtype=np.intp)
     return np.array([m.shape[0] for m in motions], dtype=np.intp)
+
+
+def motion_slices(n_motions, bytes_per_motion, budget, max_motions=None):
+    """Slices of consecutive motions whose working memory fits a budget.
+
+    Every slice but the last holds ``budget // bytes_per_motion`` motions
+    (at least one, at most ``max_motions`` when given): the one rule by which
+    the package processes a collection of motions a part at a time.
+
+    Parameters
+    ----------
+    n_motions : int
+        Number of motions.
+    bytes_per_motion : int
+        Working memory one motion needs.
+    budget : int
+        Bytes a slice may take.
+    max_motions : int, default=None
+        Most motions per slice.
+
+    Returns
+    -------
+    slices : list of slice
+
+    Examples
+    --------
+    >>> motion_slices(5, 100, 250)
+    [slice(0, 2, None), slice(2, 4, None), slice(4, 5, None)]
+    """
+    step = max(1, int(budget) // max(1, int(bytes_per_motion)))
+    if max_motions is not None:
+        step = max(1, min(step, int(max_motions)))
+    return [slice(s, min(s + step, n_motions)) for s in range(0, n_motions, step)]
 
 
 def validate_motions(estimator, X, *, reset, **kwargs):

@@ -17,7 +17,7 @@ from sklearn.utils.validation import check_is_fitted
 
 from ._compat import Interval, MotionInputMixin, StrOptions, _fit_context
 from ._segments import map_chunks
-from ._sequences import validate_motions
+from ._sequences import motion_slices, validate_motions
 from .dependence import MEASURES, _dependence_validated
 from .distances import _check_t, template_thresholds, tnorm_distances
 from .nearest import (
@@ -209,15 +209,14 @@ class CopulaTemplateClassifier(
         check_is_fitted(self)
         motions = validate_motions(self, X, reset=False)
         m = self.templates_.shape[1]
-        step = max(1, _BLOCK_BYTES // (8 * m * m))
         out = np.empty((len(motions), len(self.templates_)))
-        for start in range(0, len(motions), step):
+        for block in motion_slices(len(motions), 8 * m * m, _BLOCK_BYTES):
             part = map_chunks(
                 lambda chunk: _dependence_validated(chunk, self.measure_),
-                motions[start : start + step],
+                motions[block],
                 self.n_jobs,
             )
-            out[start : start + step] = tnorm_distances(part, self.templates_, self.t_)
+            out[block] = tnorm_distances(part, self.templates_, self.t_)
         return out
 
     def predict(self, X):

@@ -35,7 +35,7 @@ N. Blomqvist, "On a measure of dependence between two random variables",
 
 import numpy as np
 
-from ._sequences import check_motions
+from ._sequences import check_motions, motion_slices
 
 __all__ = [
     "MEASURES",
@@ -102,10 +102,8 @@ def _apply(X, kernel):
 
 
 def _chunks(n_motions, bytes_per_motion):
-    """Yield slices of motions whose temporaries stay under ``_CHUNK_BYTES``."""
-    step = max(1, _CHUNK_BYTES // max(1, bytes_per_motion))
-    for start in range(0, n_motions, step):
-        yield slice(start, min(start + step, n_motions))
+    """Slices of motions whose temporaries stay under ``_CHUNK_BYTES``."""
+    return motion_slices(n_motions, bytes_per_motion, _CHUNK_BYTES)
 
 
 def _sort_rows(values):

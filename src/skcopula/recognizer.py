@@ -59,7 +59,12 @@ from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
 from ._persistence import VersionedPickleMixin
-from ._sequences import check_sequence_labels, mark_time_major, validate_motions
+from ._sequences import (
+    check_sequence_labels,
+    mark_time_major,
+    motion_slices,
+    validate_motions,
+)
 from .dependence import _centred_midranks
 from .features import DependenceFeatures
 from .marginals import quantile_levels
@@ -114,8 +119,7 @@ def _batches(n_motions, values_per_motion):
     """
     budget = min(_BATCH_BYTES, get_config()["working_memory"] * 2**20)
     per_motion = 8 * _BATCH_COPIES * max(1, values_per_motion)
-    step = max(1, min(_BATCH, budget // per_motion))
-    return [slice(s, min(s + step, n_motions)) for s in range(0, n_motions, step)]
+    return motion_slices(n_motions, per_motion, budget, _BATCH)
 
 
 def _quantiles(V, n_quantiles):
