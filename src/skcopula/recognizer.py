@@ -68,7 +68,7 @@ from ._sequences import (
 from .dependence import _centred_midranks
 from .features import DependenceFeatures
 from .marginals import quantile_levels
-from .preprocessing import LowPassResampler
+from .preprocessing import LowPassResampler, low_pass
 from .templates import weighted_templates
 
 __all__ = ["CopulaRecognizer", "loo_ridge", "serial_lags"]
@@ -218,7 +218,8 @@ def _quantile_names(channels, n_quantiles, tag):
 class _CopulaViews(TransformerMixin, BaseEstimator):
     """Validated motions of any lengths -> the feature table of the views.
 
-    Motions are re-sampled to ``n_points`` frames (``resampler_``) for every
+    Motions are low-pass filtered once when ``cutoff`` is set, then
+    re-sampled to ``n_points`` frames (``resampler_``) for every
     view but ``"autocorrelation"``, which sees them re-sampled to
     ``serial_points_`` frames (``serial_resampler_``: the median training
     length, see :func:`_serial_points`), at lags ``serial_lags_``. Fitted
@@ -235,6 +236,8 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
     def _raw(self, motions):
         """Unscaled features of a batch of motions, view by view."""
         blocks = []
+        if self.cutoff is not None:  # one filter for both re-samplings
+            motions = low_pass(motions, cutoff=self.cutoff)
         # re-sampled motions: 64 frames may be fewer than the channels
         Z = mark_time_major(self.resampler_.transform(motions))
         for view in self.views:
@@ -328,7 +331,8 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         return out
 
     def _resampler(self, n_points):
-        return LowPassResampler(n_points=n_points, cutoff=self.cutoff, method="linear")
+        # The low-pass filter, if any, runs once in _raw for both lengths.
+        return LowPassResampler(n_points=n_points, cutoff=None, method="linear")
 
     def fit_transform(self, motions, y=None):
         m = motions[0].shape[1]
