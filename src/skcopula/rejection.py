@@ -94,6 +94,23 @@ def _offset(scores):
     return min(0.0, float(finite.min())) if finite.size else 0.0
 
 
+def _through_steps(estimator, X):
+    """The final estimator of ``estimator`` and ``X`` as the steps before it pass it on.
+
+    Pipelines transform ``X`` through every step but the last and recurse
+    into it; fitted searches recurse into ``best_estimator_`` (as
+    :func:`~skcopula._compat.final_estimator` unwraps them).
+    """
+    if isinstance(estimator, Pipeline):
+        for _, step in estimator.steps[:-1]:
+            if step is not None and step != "passthrough":
+                X = step.transform(X)
+        return _through_steps(estimator.steps[-1][1], X)
+    if hasattr(estimator, "best_estimator_"):
+        return _through_steps(estimator.best_estimator_, X)
+    return estimator, X
+
+
 def _rejection_matrix(estimator, X):
     """Scores to every class that a rejection thresholds, or None.
 
@@ -102,17 +119,10 @@ def _rejection_matrix(estimator, X):
     those, after the steps of a Pipeline before it; otherwise None, and the
     class scores of :func:`_score_matrix` are thresholded.
     """
-    if hasattr(estimator, "unknown_distances"):
-        return np.asarray(estimator.unknown_distances(X), dtype=np.float64)
-    if isinstance(estimator, Pipeline) and hasattr(
-        estimator.steps[-1][1], "unknown_distances"
-    ):
-        Z = X
-        for _, step in estimator.steps[:-1]:
-            if step is not None and step != "passthrough":
-                Z = step.transform(Z)
-        return np.asarray(estimator.steps[-1][1].unknown_distances(Z), np.float64)
-    return None
+    if not hasattr(final_estimator(estimator), "unknown_distances"):
+        return None
+    final, Z = _through_steps(estimator, X)
+    return np.asarray(final.unknown_distances(Z), dtype=np.float64)
 
 
 def _class_locations(scores, y_encoded, n_classes, min_class_size=5):
@@ -519,12 +529,7 @@ class OpenSetClassifier(
         self, X, y_encoded, sample_weight, method="leave_one_out_distances"
     ):
         """Held-out scores from the final step's leave-one-out distances."""
-        final = final_estimator(self.estimator_)
-        Z = X
-        if final is not self.estimator_:
-            for _, step in self.estimator_.steps[:-1]:
-                if step is not None and step != "passthrough":
-                    Z = step.transform(Z)
+        final, Z = _through_steps(self.estimator_, X)
         y = self.classes_[y_encoded]
         kwargs = {} if sample_weight is None else {"sample_weight": sample_weight}
         scores = np.asarray(getattr(final, method)(Z, y, **kwargs), float)
