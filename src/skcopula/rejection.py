@@ -243,7 +243,8 @@ class _SharedCovariance:
         self._K = self._inverse(R, n, s)
         # Leave-one-out: C0 from n - 1 rows, q = r^T C0^-1 r, then
         # Sherman-Morrison for the rank-one removal of b r r^T.
-        q = self._quadratic(R, R, self._inverse(R, max(n - 1, 1), s))
+        K0 = self._inverse(R, max(n - 1, 1), s)
+        q = self._squared_norms(R, K0, R, self._lam, self._dual)
         own = counts[y_encoded]
         b = own / np.maximum(own - 1, 1)
         beta = (1.0 - s) * b / max(n - 1, 1)
@@ -261,15 +262,20 @@ class _SharedCovariance:
         C = (1.0 - s) * (R.T @ R) / n_rows + self._lam * np.eye(R.shape[1])
         return np.linalg.inv(C)
 
-    def _quadratic(self, A, B, K):
-        """Row-wise ``a^T C^-1 b`` of the rows of ``A`` and ``B``."""
-        plain = np.einsum("ij,ij->i", A, B)
+    @staticmethod
+    def _squared_norms(D, K, R, lam, dual):
+        """Row-wise ``d^T C^-1 d`` of the rows of ``D``.
+
+        ``K`` is the matrix of :meth:`_inverse` (None: ``C = lam I``), in the
+        dual (Woodbury, with the residuals ``R``) or not.
+        """
+        plain = np.einsum("ij,ij->i", D, D)
         if K is None:
-            return plain / self._lam
-        if self._dual:
-            PA, PB = A @ self._R.T, B @ self._R.T
-            return (plain - np.einsum("ij,jk,ik->i", PA, K, PB)) / self._lam
-        return np.einsum("ij,jk,ik->i", A, K, B)
+            return plain / lam
+        if dual:
+            P = D @ R.T
+            return (plain - np.einsum("ij,jk,ik->i", P, K, P)) / lam
+        return np.einsum("ij,jk,ik->i", D, K, D)
 
     def state(self):
         """What :meth:`distances_of` needs: plain arrays and numbers.
@@ -316,15 +322,9 @@ class _SharedCovariance:
         K, R, lam = state["inverse"], state["residuals"], state["ridge"]
         out = np.empty((Z.shape[0], state["means"].shape[0]))
         for k, mean in enumerate(state["means"]):
-            diff = Z - mean
-            plain = np.einsum("ij,ij->i", diff, diff)
-            if K is None:
-                out[:, k] = plain / lam
-            elif state["dual"]:
-                P = diff @ R.T
-                out[:, k] = (plain - np.einsum("ij,jk,ik->i", P, K, P)) / lam
-            else:
-                out[:, k] = np.einsum("ij,jk,ik->i", diff, K, diff)
+            out[:, k] = _SharedCovariance._squared_norms(
+                Z - mean, K, R, lam, state["dual"]
+            )
         return np.maximum(out, 0.0)
 
 
