@@ -1,7 +1,7 @@
 """Open-set recognition: rejection at a stated rate, measured like a detector.
 
 Run: ``python benchmarks/bench_openset.py [--datasets all|synthetic,vmg30,...]
-[--methods ...] [--folds 4] [--rate 0.05]``
+[--methods ...] [--folds 4] [--rate 0.05] [--repeats 1] [--per-class]``
 
 On every set of the development panel in ``../shared/data`` (skipped when
 absent) and on the generated data (``make_hand_motions("both",
@@ -21,6 +21,16 @@ every method it prints, as mean over the splits:
 - the known motions rejected, beside the rate asked for;
 - the unknown motions rejected;
 - the open-set accuracy (known recognised as their class, unknown rejected).
+
+``--repeats R`` runs ``R`` shuffles of the held-out classes (seeds ``0 ..
+R-1``) and prints the standard error of the mean AUROC over all the splits:
+with a quarter of four or six classes, each split holds out one class, and
+which one it is moves the AUROC more than any change of score does.
+``--per-class`` adds, for every dataset, the three held-out classes of least
+AUROC, each with its closed-set error once it trains (one part in
+``--folds`` of its motions joins the training ones): a class that is still
+taken for a known one when it trains has a near twin, and the panel summary
+gives the mean AUROC of the classes with and without one.
 
 MiniRocket (aeon, the ``peers`` extra) is the peer: its ridge classifier's
 decision scores under the same :class:`~skcopula.rejection.OpenSetClassifier`.
@@ -178,42 +188,97 @@ def _aurocs(model, X, y, known):
     return out
 
 
-def evaluate(factory, X, y, n_folds, seed=0):
-    """Mean over the held-out-class splits of every open-set number."""
+def _class_aurocs(score, yt, known):
+    """AUROC of every held-out class alone: its motions against the known ones."""
+    is_known = np.isin(yt, known)
+    out = {}
+    for label in np.unique(yt[~is_known]):
+        keep = is_known | (yt == label)
+        out[label] = unknown_auroc(yt[keep], score[keep], known_classes=known)
+    return out
+
+
+def _twin_error(factory, X, y, train, test, label, n_folds):
+    """Closed-set error on a held-out class once it trains like the known ones.
+
+    One part in ``n_folds`` of the class's test motions joins the training
+    motions; the error is the share of its other motions not recognised as
+    it but taken for a known class (a rejection is no confusion, and counts
+    as right). A class with a near twin among the known ones keeps a large
+    error even when it trains: no score built from the known classes alone
+    can be expected to reject it well.
+    """
+    own = test[y[test] == label]
+    rng = np.random.default_rng(0)
+    n_train = min(max(1, round(len(own) / n_folds)), len(own) - 1)
+    extra = rng.choice(own, size=n_train, replace=False)
+    rest = np.setdiff1d(own, extra)
+    fit_on = np.concatenate([train, extra])
+    model = factory()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        model.fit([X[i] for i in fit_on], y[fit_on])
+        pred = model.predict([X[i] for i in rest])
+    final = model[-1] if hasattr(model, "steps") else model
+    rejected = getattr(final, "unknown_label_", None)
+    return float(np.mean((pred != label) & (pred != rejected)))
+
+
+def evaluate(factory, X, y, n_folds, seeds=(0,), per_class=False):
+    """Every open-set number over the held-out-class splits of every seed.
+
+    Returns the mean and the standard error over the splits (``ddof=1``
+    standard deviation over the square root of their number) of every
+    number, and, with ``per_class``, every held-out class's
+    ``(AUROC of the method's own score, closed-set error once it trains)``
+    averaged over the splits that held it out.
+    """
     n_classes = np.unique(y).size
-    cv = HeldOutClassSplit(
-        n_folds,
-        n_unknown_classes=max(1, n_classes // 4),
-        shuffle=True,
-        random_state=seed,
-    )
     rows = []
+    classes = {}
     start = time.perf_counter()
-    for train, test in cv.split(X, y):
-        model = factory()
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", UserWarning)
-            model.fit([X[i] for i in train], y[train])
-            Xt, yt = [X[i] for i in test], y[test]
-            pred = model.predict(Xt)
-            known = model.classes_
-            final = model[-1] if hasattr(model, "steps") else model
-            label = final.unknown_label_
-            row = _aurocs(model, Xt, yt, known)
-        row["known_rejected"] = known_rejection_rate(
-            yt, pred, known_classes=known, unknown_label=label
+    for seed in seeds:
+        cv = HeldOutClassSplit(
+            n_folds,
+            n_unknown_classes=max(1, n_classes // 4),
+            shuffle=True,
+            random_state=seed,
         )
-        row["unknown_rejected"] = unknown_rejection_rate(
-            yt, pred, known_classes=known, unknown_label=label
-        )
-        row["open_set"] = open_set_accuracy(
-            yt, pred, known_classes=known, unknown_label=label
-        )
-        rows.append(row)
+        for train, test in cv.split(X, y):
+            model = factory()
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)
+                model.fit([X[i] for i in train], y[train])
+                Xt, yt = [X[i] for i in test], y[test]
+                pred = model.predict(Xt)
+                known = model.classes_
+                final = model[-1] if hasattr(model, "steps") else model
+                label = final.unknown_label_
+                row = _aurocs(model, Xt, yt, known)
+                own = unknown_score(model, Xt, kind="auto") if per_class else None
+            row["known_rejected"] = known_rejection_rate(
+                yt, pred, known_classes=known, unknown_label=label
+            )
+            row["unknown_rejected"] = unknown_rejection_rate(
+                yt, pred, known_classes=known, unknown_label=label
+            )
+            row["open_set"] = open_set_accuracy(
+                yt, pred, known_classes=known, unknown_label=label
+            )
+            rows.append(row)
+            if per_class:
+                for c, auroc in _class_aurocs(own, yt, known).items():
+                    error = _twin_error(factory, X, y, train, test, c, n_folds)
+                    classes.setdefault(c, []).append((auroc, error))
     mean = {k: float(np.mean([r[k] for r in rows])) for k in rows[0]}
-    spread = {k: float(np.std([r[k] for r in rows], ddof=1)) for k in rows[0]}
+    se = {
+        k: float(np.std([r[k] for r in rows], ddof=1) / np.sqrt(len(rows)))
+        for k in rows[0]
+    }
     mean["seconds"] = time.perf_counter() - start
-    return mean, spread
+    mean["splits"] = len(rows)
+    per = {c: tuple(np.mean(v, axis=0)) for c, v in classes.items()}
+    return mean, se, per
 
 
 def main(argv=None):
@@ -222,7 +287,21 @@ def main(argv=None):
     parser.add_argument("--methods", default="all", help="comma list of substrings")
     parser.add_argument("--folds", type=int, default=4)
     parser.add_argument("--rate", type=float, default=0.05)
+    parser.add_argument(
+        "--repeats",
+        type=int,
+        default=1,
+        help="shuffles of the held-out classes (seeds 0 .. R-1), --folds splits each",
+    )
+    parser.add_argument(
+        "--per-class",
+        action="store_true",
+        help="also every held-out class's AUROC and its closed-set error once it "
+        "trains (one more fit per held-out class and split)",
+    )
     args = parser.parse_args(argv)
+    if args.repeats < 1:
+        parser.error(f"--repeats must be at least 1; got {args.repeats}")
     names = DATASETS if args.datasets == "all" else args.datasets.split(",")
     table = methods(args.rate)
     if args.methods != "all":
@@ -231,12 +310,15 @@ def main(argv=None):
     if not _has_aeon():
         table = {k: v for k, v in table.items() if "MiniRocket" not in k}
         print("note: aeon is not installed; the MiniRocket peer is skipped.")
+    seeds = tuple(range(args.repeats))
     print(
         f"Held-out classes: a quarter of the classes never train; known classes "
-        f"train on 1/{args.folds}; mean (std) over {args.folds} splits.\n"
+        f"train on 1/{args.folds}; mean over {args.folds * args.repeats} splits "
+        f"({args.repeats} shuffle(s) of the classes x {args.folds}); 'se' is the "
+        "standard error of the mean AUROC over the splits.\n"
     )
     header = (
-        f"{'dataset':<13} {'method':<27} {'AUROC own':>9} {'nearest':>8} "
+        f"{'dataset':<13} {'method':<27} {'AUROC own':>9} {'se':>5} {'nearest':>8} "
         f"{'ratio':>6} {'known rej (asked)':>18} {'unknown rej':>11} "
         f"{'open-set acc':>12} {'s':>5}"
     )
@@ -244,6 +326,7 @@ def main(argv=None):
     print("-" * len(header))
     best = {}
     rejected = {}
+    classes = {}
     for name in names:
         data = load(name)
         if data is None:
@@ -251,15 +334,25 @@ def main(argv=None):
             continue
         X, y = data
         for method, (factory, asked) in table.items():
-            m, s = evaluate(factory, X, y, args.folds)
+            m, se, per = evaluate(factory, X, y, args.folds, seeds, args.per_class)
             asked_txt = "  -  " if asked is None else f"{asked:5.0%}"
             print(
-                f"{name:<13} {method:<27} {m['auto']:9.3f} {m['nearest']:8.3f} "
-                f"{m['ratio']:6.3f} {m['known_rejected']:9.1%} ({asked_txt}) "
+                f"{name:<13} {method:<27} {m['auto']:9.3f} {se['auto']:5.3f} "
+                f"{m['nearest']:8.3f} {m['ratio']:6.3f} "
+                f"{m['known_rejected']:9.1%} ({asked_txt}) "
                 f"{m['unknown_rejected']:11.1%} {m['open_set']:12.1%} "
                 f"{m['seconds']:5.0f}",
                 flush=True,
             )
+            if per:
+                weakest = sorted(per.items(), key=lambda item: item[1][0])[:3]
+                print(
+                    f"{'':<13}   weakest held-out classes (AUROC, error once "
+                    "trained): "
+                    + ", ".join(f"{c} {a:.3f} {e:.0%}" for c, (a, e) in weakest)
+                )
+                if name != "synthetic":
+                    classes.setdefault(method, []).extend(per.values())
             if name != "synthetic":  # the development panel: real recordings
                 best.setdefault(method, []).append(
                     (m["auto"], max(m["auto"], m["nearest"], m["ratio"]))
@@ -281,6 +374,20 @@ def main(argv=None):
     for method, values in rejected.items():
         values = np.array(values)
         print(f"  {method:<27} {values.min():5.1%} - {values.max():5.1%}")
+    if classes:
+        print(
+            "\nHeld-out classes of the panel by their closed-set error once they "
+            "train (a near twin among the known classes when it is 10% or more):"
+            " mean AUROC of the method's own score (number of classes)"
+        )
+        for method, values in classes.items():
+            auroc, error = np.array(values).T
+            twin = error >= 0.10
+            alone = (
+                f"{auroc[~twin].mean():.3f} ({(~twin).sum()})" if (~twin).any() else "-"
+            )
+            paired = f"{auroc[twin].mean():.3f} ({twin.sum()})" if twin.any() else "-"
+            print(f"  {method:<27} error < 10%: {alone}   error >= 10%: {paired}")
 
 
 if __name__ == "__main__":
