@@ -35,7 +35,6 @@ from skcopula.baselines import (
 )
 from skcopula.baselines._base import (
     _captured,
-    _chunks,
     _normalised_times,
     _standardiser,
 )
@@ -453,14 +452,31 @@ def test_baseline_predict_is_scored_in_several_chunks(monkeypatch):
     np.testing.assert_array_equal(clf.predict(X), expected)
 
 
-def test_chunks_cover_the_motions_in_order_within_the_budget():
-    """Chunks are consecutive, cover every motion, and respect the frame budget."""
-    lengths = np.array([5, 7, 3, 9, 2, 2, 30, 4])
-    slices = _chunks(lengths, n_channels=1, copies=0, budget=8 * 10)
-    covered = np.concatenate([np.arange(len(lengths))[s] for s in slices])
-    np.testing.assert_array_equal(covered, np.arange(len(lengths)))
-    for s in slices:
-        assert lengths[s].sum() <= 10 or s.stop - s.start == 1
+def test_baseline_chunks_cover_the_motions_in_order_within_the_frame_budget(
+    monkeypatch,
+):
+    """Chunks are consecutive, cover every motion and fit the frames' budget."""
+    rng = np.random.default_rng(0)
+    lengths = [5, 7, 3, 9, 2, 2, 30, 4, 12, 6]
+    X = [rng.normal(size=(n, 2)) for n in lengths]
+    y = [0, 1] * 5
+    clf = TimeClusteringClassifier(n_clusters=2).fit(X, y)
+    seen = []
+    score = TimeClusteringClassifier._score_class
+
+    def spy(self, model, motions):
+        if model is self.class_models_[0]:
+            seen.append([len(m) for m in motions])
+        return score(self, model, motions)
+
+    monkeypatch.setattr(TimeClusteringClassifier, "_score_class", spy)
+    per_frame = 8 * 2 * (clf._score_copies + 1)
+    chunked = clf._class_scores(X, chunk_bytes=10 * per_frame)
+    assert sum(seen, []) == lengths
+    assert len(seen) > 1
+    for chunk in seen:
+        assert sum(chunk) <= 10 or len(chunk) == 1
+    np.testing.assert_array_equal(chunked, clf._class_scores(X, chunk_bytes=2**40))
 
 
 def test_baseline_binary_decision_function_is_1d_for_roc_auc(estimator):

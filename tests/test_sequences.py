@@ -8,6 +8,7 @@ from skcopula._sequences import (
     check_motions,
     check_sequence_labels,
     motion_lengths,
+    motion_slices,
     n_channels,
 )
 
@@ -221,3 +222,39 @@ def test_check_motions_finite_check_names_first_bad_value():
         check_motions(X)
     big = np.full((2, 4, 2), 1e308)  # the sum overflows, the values are finite
     assert check_motions(big)[0].shape == (2, 4, 2)
+
+
+@pytest.mark.parametrize("max_motions", [None, 1, 3])
+@pytest.mark.parametrize("size", [0, 1, 7, 100, 250, 1000])
+def test_motion_slices_one_size_per_motion_equals_one_size(size, max_motions):
+    """Equal per-motion sizes give the slices of the single size."""
+    for n in (1, 2, 5, 11):
+        expected = motion_slices(n, size, 250, max_motions)
+        got = motion_slices(n, np.full(n, size), 250, max_motions)
+        assert got == expected
+
+
+@pytest.mark.parametrize("max_motions", [None, 2])
+def test_motion_slices_per_motion_sizes_take_the_most_motions_that_fit(
+    max_motions,
+):
+    """Each slice holds the most next motions that fit (at least one)."""
+    sizes = np.random.default_rng(0).integers(1, 400, size=60)
+    budget = 500
+    slices = motion_slices(len(sizes), sizes, budget, max_motions)
+    covered = np.concatenate([np.arange(len(sizes))[s] for s in slices])
+    np.testing.assert_array_equal(covered, np.arange(len(sizes)))
+    for s in slices:
+        n_taken = s.stop - s.start
+        assert sizes[s].sum() <= budget or n_taken == 1
+        if max_motions is not None:
+            assert n_taken <= max_motions
+        full = max_motions is not None and n_taken == max_motions
+        if s.stop < len(sizes) and not full:
+            assert sizes[s.start : s.stop + 1].sum() > budget
+
+
+def test_motion_slices_wrong_number_of_sizes_raises():
+    """Per-motion sizes must be one per motion."""
+    with pytest.raises(ValueError, match="one size per motion"):
+        motion_slices(3, [10, 20], 100)

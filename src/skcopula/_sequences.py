@@ -370,16 +370,22 @@ def motion_lengths(motions):
 def motion_slices(n_motions, bytes_per_motion, budget, max_motions=None):
     """Slices of consecutive motions whose working memory fits a budget.
 
-    Every slice but the last holds ``budget // bytes_per_motion`` motions
-    (at least one, at most ``max_motions`` when given): the one rule by which
-    the package processes a collection of motions a part at a time.
+    The one rule by which the package processes a collection of motions a
+    part at a time: every slice, from where the previous one stopped, takes
+    the most consecutive motions whose working memory adds up to at most
+    ``budget`` (at least one motion, so a motion larger than the budget is a
+    slice of its own; at most ``max_motions`` when given). With one size for
+    every motion, every slice but the last holds ``budget //
+    bytes_per_motion`` motions; with one size per motion (motions of
+    different lengths), the slices hold different numbers of motions.
 
     Parameters
     ----------
     n_motions : int
         Number of motions.
-    bytes_per_motion : int
-        Working memory one motion needs.
+    bytes_per_motion : int or array-like of shape (n_motions,)
+        Working memory one motion needs: the same for every motion, or one
+        value per motion. Sizes below 1 count as 1.
     budget : int
         Bytes a slice may take.
     max_motions : int, default=None
@@ -389,15 +395,41 @@ def motion_slices(n_motions, bytes_per_motion, budget, max_motions=None):
     -------
     slices : list of slice
 
+    Raises
+    ------
+    ValueError
+        If ``bytes_per_motion`` is an array that is not 1-D with
+        ``n_motions`` values.
+
     Examples
     --------
     >>> motion_slices(5, 100, 250)
     [slice(0, 2, None), slice(2, 4, None), slice(4, 5, None)]
+    >>> motion_slices(5, [100, 200, 50, 300, 50], 250)
+    [slice(0, 1, None), slice(1, 3, None), slice(3, 4, None), slice(4, 5, None)]
     """
-    step = max(1, int(budget) // max(1, int(bytes_per_motion)))
-    if max_motions is not None:
-        step = max(1, min(step, int(max_motions)))
-    return [slice(s, min(s + step, n_motions)) for s in range(0, n_motions, step)]
+    budget = int(budget)
+    if np.ndim(bytes_per_motion) == 0:
+        step = max(1, budget // max(1, int(bytes_per_motion)))
+        if max_motions is not None:
+            step = max(1, min(step, int(max_motions)))
+        return [slice(s, min(s + step, n_motions)) for s in range(0, n_motions, step)]
+    sizes = np.asarray(bytes_per_motion)
+    if sizes.shape != (n_motions,):
+        raise ValueError(
+            f"bytes_per_motion must hold one size per motion ({n_motions}); "
+            f"got an array of shape {sizes.shape}."
+        )
+    ends = np.cumsum(np.maximum(sizes.astype(np.int64), 1))
+    slices, start = [], 0
+    while start < n_motions:
+        base = int(ends[start - 1]) if start else 0
+        stop = max(int(np.searchsorted(ends, base + budget, side="right")), start + 1)
+        if max_motions is not None:
+            stop = min(stop, start + max(1, int(max_motions)))
+        slices.append(slice(start, stop))
+        start = stop
+    return slices
 
 
 def validate_motions(estimator, X, *, reset, **kwargs):

@@ -35,7 +35,12 @@ from threadpoolctl import threadpool_limits
 
 from .._compat import _fit_context
 from .._persistence import VersionedPickleMixin
-from .._sequences import check_sequence_labels, motion_lengths, validate_motions
+from .._sequences import (
+    check_sequence_labels,
+    motion_lengths,
+    motion_slices,
+    validate_motions,
+)
 from ..exceptions import DegenerateModelWarning, SkcopulaWarning
 
 __all__ = ["BaseSequenceClassifier"]
@@ -417,16 +422,21 @@ class BaseSequenceClassifier(VersionedPickleMixin, ClassifierMixin, BaseEstimato
     def _class_scores(self, X, chunk_bytes=None):
         """Return the finite (n_motions, n_classes) per-class scores of X.
 
-        The motions are standardised and scored chunk by chunk (see
-        :func:`_chunks`); ``chunk_bytes`` overrides the working-memory
-        budget of a chunk (tests use it to compare with one chunk).
+        The motions are standardised and scored chunk by chunk: slices of
+        consecutive motions (:func:`~skcopula._sequences.motion_slices`, by
+        the frames of every motion) whose standardised frames plus
+        ``_score_copies`` arrays of their size fit in a working-memory
+        budget (:func:`_chunk_budget`); ``chunk_bytes`` overrides the budget
+        (tests use it to compare with one chunk).
         """
         check_is_fitted(self, "class_models_")
         motions = validate_motions(self, X, reset=False)
         lengths = motion_lengths(motions)
         if chunk_bytes is None:
             chunk_bytes = _chunk_budget(lengths, self.n_features_in_)
-        chunks = _chunks(lengths, self.n_features_in_, self._score_copies, chunk_bytes)
+        # The standardised chunk plus ``_score_copies`` arrays of its size.
+        per_frame = 8 * self.n_features_in_ * (self._score_copies + 1)
+        chunks = motion_slices(len(lengths), per_frame * lengths, chunk_bytes)
         scores = np.empty((len(lengths), len(self.class_models_)))
         with (
             threadpool_limits(limits=1, user_api="blas"),
@@ -497,26 +507,6 @@ def _chunk_budget(lengths, n_channels):
     limit = get_config()["working_memory"] * 2**20
     budget = max(MIN_CHUNK_BYTES, min(input_bytes // 4, MAX_CHUNK_BYTES))
     return min(budget, limit)
-
-
-def _chunks(lengths, n_channels, copies, budget):
-    """Split motions into slices of consecutive motions for scoring.
-
-    Every slice holds at least one motion and, beyond its first motion, no
-    more frames than ``budget / (8 * n_channels * (copies + 1))``: the
-    standardised chunk plus ``copies`` arrays of its size fit in ``budget``.
-    """
-    per_frame = 8 * n_channels * (copies + 1)
-    max_frames = max(1, budget // per_frame)
-    ends = np.cumsum(lengths)
-    slices, start = [], 0
-    while start < len(lengths):
-        base = ends[start - 1] if start else 0
-        stop = int(np.searchsorted(ends, base + max_frames, side="right"))
-        stop = max(stop, start + 1)
-        slices.append(slice(start, stop))
-        start = stop
-    return slices
 
 
 def _frames_and_times(motions):

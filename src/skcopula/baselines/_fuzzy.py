@@ -105,21 +105,26 @@ def _initial_centres(X, n_clusters, init, random_state):
 _BLOCK_ROWS = 8192
 
 
-def _fcm_update(X, x_sq, centres, u, fuzziness):
-    """Memberships to ``centres`` (into ``u``), block by block; the next centres.
+def _row_blocks(n_rows):
+    """Slices of ``_BLOCK_ROWS`` consecutive rows (the last one shorter)."""
+    return [slice(s, s + _BLOCK_ROWS) for s in range(0, n_rows, _BLOCK_ROWS)]
 
-    Returns the centres of the new memberships (``sum_k u_ki^m x_k / sum_k
-    u_ki^m``, summed over the blocks) and the largest change of a
-    membership from the values ``u`` held before.
+
+def _membership_update(X, u, fuzziness, distances):
+    """Memberships (into ``u``), block by block, and the next centres.
+
+    ``distances(block, rows)`` gives the squared distances of the samples
+    ``X[rows]`` (``block``) to every centre. Returns the centres of the new
+    memberships (``sum_k u_ki^m x_k / sum_k u_ki^m``, summed over the
+    blocks) and the largest change of a membership from the values ``u``
+    held before.
     """
-    c_sq = (centres**2).sum(axis=1)
-    num = np.zeros_like(centres)
-    den = np.zeros(centres.shape[0])
+    num = np.zeros((u.shape[1], X.shape[1]))
+    den = np.zeros(u.shape[1])
     change = 0.0
-    for start in range(0, X.shape[0], _BLOCK_ROWS):
-        rows = slice(start, start + _BLOCK_ROWS)
+    for rows in _row_blocks(X.shape[0]):
         block = X[rows]
-        d = x_sq[rows, None] - 2.0 * block @ centres.T + c_sq
+        d = distances(block, rows)
         np.maximum(d, 0.0, out=d)
         new = fuzzy_memberships(d, fuzziness)
         change = max(change, float(np.abs(new - u[rows]).max()))
@@ -128,6 +133,16 @@ def _fcm_update(X, x_sq, centres, u, fuzziness):
         num += um.T @ block
         den += um.sum(axis=0)
     return num / den[:, None], change
+
+
+def _fcm_update(X, x_sq, centres, u, fuzziness):
+    """:func:`_membership_update` with squared Euclidean distances."""
+    c_sq = (centres**2).sum(axis=1)
+
+    def distances(block, rows):
+        return x_sq[rows, None] - 2.0 * block @ centres.T + c_sq
+
+    return _membership_update(X, u, fuzziness, distances)
 
 
 def fuzzy_c_means(
@@ -204,9 +219,9 @@ def _gk_norms(X, centres, u, fuzziness, reg_covar, max_condition):
     n_clusters, d = centres.shape
     scatter = np.zeros((n_clusters, d, d))
     total = np.zeros(n_clusters)
-    for start in range(0, X.shape[0], _BLOCK_ROWS):
-        block = X[start : start + _BLOCK_ROWS]
-        um = u[start : start + _BLOCK_ROWS] ** fuzziness
+    for rows in _row_blocks(X.shape[0]):
+        block = X[rows]
+        um = u[rows] ** fuzziness
         for i in range(n_clusters):
             diff = block - centres[i]
             scatter[i] += (diff * um[:, i, None]).T @ diff
@@ -227,26 +242,17 @@ def _gk_norms(X, centres, u, fuzziness, reg_covar, max_condition):
 
 
 def _gk_update(X, centres, vectors, weights, u, fuzziness):
-    """:func:`_fcm_update` with the GK norms of :func:`_gk_norms`."""
+    """:func:`_membership_update` with the GK norms of :func:`_gk_norms`."""
     n_clusters = centres.shape[0]
-    num = np.zeros_like(centres)
-    den = np.zeros(n_clusters)
-    change = 0.0
-    for start in range(0, X.shape[0], _BLOCK_ROWS):
-        rows = slice(start, start + _BLOCK_ROWS)
-        block = X[rows]
+
+    def distances(block, rows):
         d = np.empty((block.shape[0], n_clusters))
         for i in range(n_clusters):
             proj = (block - centres[i]) @ vectors[i]
             d[:, i] = (proj**2 * weights[i]).sum(axis=1)
-        np.maximum(d, 0.0, out=d)
-        new = fuzzy_memberships(d, fuzziness)
-        change = max(change, float(np.abs(new - u[rows]).max()))
-        u[rows] = new
-        um = new**fuzziness
-        num += um.T @ block
-        den += um.sum(axis=0)
-    return num / den[:, None], change
+        return d
+
+    return _membership_update(X, u, fuzziness, distances)
 
 
 def gustafson_kessel(

@@ -6,7 +6,12 @@ from typing import NamedTuple
 import numpy as np
 
 from .._compat import Interval, StrOptions
-from ._base import BaseSequenceClassifier, _frames_and_times, _reduce_warning
+from ._base import (
+    BaseSequenceClassifier,
+    _frames_and_times,
+    _reduce_warning,
+    _segment_means,
+)
 from ._fuzzy import fuzzy_c_means, fuzzy_memberships, gustafson_kessel
 
 __all__ = ["TimeClusterModel", "TimeClusteringClassifier", "model_trajectory"]
@@ -301,5 +306,4 @@ class TimeClusteringClassifier(BaseSequenceClassifier):
             d = np.abs(diff).sum(axis=1)
         else:
             d = np.abs(diff).max(axis=1)
-        starts = np.concatenate([[0], np.cumsum(lengths)[:-1]])
-        return -np.add.reduceat(d, starts) / lengths
+        return -_segment_means(d, lengths)
