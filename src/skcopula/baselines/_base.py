@@ -33,7 +33,7 @@ from sklearn.utils import check_random_state
 from sklearn.utils.validation import check_is_fitted
 from threadpoolctl import threadpool_limits
 
-from .._compat import _fit_context
+from .._compat import MotionInputMixin, _fit_context
 from .._persistence import VersionedPickleMixin
 from .._sequences import (
     check_sequence_labels,
@@ -198,7 +198,9 @@ def _call_recording_warnings(func, *args):
     return result, [(str(w.message), w.category) for w in own]
 
 
-class BaseSequenceClassifier(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
+class BaseSequenceClassifier(
+    VersionedPickleMixin, MotionInputMixin, ClassifierMixin, BaseEstimator
+):
     """Base class of the classifiers that fit one generative model per class.
 
     Do not use it directly; use one of the baselines
@@ -410,12 +412,6 @@ class BaseSequenceClassifier(VersionedPickleMixin, ClassifierMixin, BaseEstimato
             Rows sum to 1; column ``k`` belongs to ``classes_[k]``.
         """
         return softmax(self._class_scores(X), axis=1)
-
-    def __sklearn_tags__(self):
-        tags = super().__sklearn_tags__()
-        tags.input_tags.two_d_array = False
-        tags.input_tags.three_d_array = True
-        return tags
 
     # helpers ---------------------------------------------------------------
 
