@@ -1,7 +1,7 @@
 """Open-set recognition: rejection at a stated rate, measured like a detector.
 
 Run: ``python benchmarks/bench_openset.py [--datasets all|synthetic,vmg30,...]
-[--methods ...] [--folds 4] [--rate 0.05] [--repeats 1] [--per-class]``
+[--methods ...] [--folds 4] [--rate 0.05] [--repeats 3] [--per-class]``
 
 On every set of the development panel in ``../shared/data`` (skipped when
 absent) and on the generated data (``make_hand_motions("both",
@@ -290,7 +290,7 @@ def main(argv=None):
     parser.add_argument(
         "--repeats",
         type=int,
-        default=1,
+        default=3,
         help="shuffles of the held-out classes (seeds 0 .. R-1), --folds splits each",
     )
     parser.add_argument(
