@@ -32,9 +32,13 @@ def test_tnorm_chunking_gives_same_result(monkeypatch):
     import skcopula.distances as mod
 
     U, P = _stacks(n=20)
-    full = tnorm_distances(U, P, 2.0)
-    monkeypatch.setattr(mod, "_CHUNK_ENTRIES", 1)
-    np.testing.assert_allclose(tnorm_distances(U, P, 2.0), full)
+    for t in (2.0, 3.0):
+        full = tnorm_distances(U, P, t)
+        # One motion per chunk, then chunks of three motions' temporaries.
+        for budget in (1, 3 * P.nbytes):
+            monkeypatch.setattr(mod, "_CHUNK_BYTES", budget)
+            np.testing.assert_allclose(tnorm_distances(U, P, t), full)
+        monkeypatch.undo()
 
 
 def test_tnorm_bad_input_raises():

@@ -23,11 +23,10 @@ from .distances import _check_t, template_thresholds, tnorm_distances
 from .nearest import (
     TemplateClassifierMixin,
     _class_weights,
-    _encode_known,
     _encode_labels,
+    _training_leave_one_out,
 )
 from .templates import (
-    leave_one_out_distances,
     nearest_labels,
     resolve_unknown_label,
     weighted_templates,
@@ -261,14 +260,11 @@ class CopulaTemplateClassifier(
             ``inf`` for the only motion of positive weight of its class.
         """
         check_is_fitted(self)
-        matrices = self._matrices(X, reset=False)
-        y_encoded = _encode_known(self, y, len(matrices))
-        weights = _class_weights(sample_weight, y_encoded, self.classes_)
-        return leave_one_out_distances(
-            matrices[:, np.newaxis],
-            y_encoded,
-            len(self.classes_),
-            weights,
+        return _training_leave_one_out(
+            self,
+            self._matrices(X, reset=False)[:, np.newaxis],
+            y,
+            sample_weight,
             metric="tnorm",
             t=self.t_,
             block_weights=np.ones(1),

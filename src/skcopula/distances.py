@@ -34,6 +34,8 @@ import math
 
 import numpy as np
 
+from ._sequences import motion_slices
+
 __all__ = [
     "EIGEN_FLOOR",
     "METRICS",
@@ -52,7 +54,9 @@ __all__ = [
 EIGEN_FLOOR = 1e-8
 """Least eigenvalue kept before a matrix logarithm or inverse square root."""
 
-_CHUNK_ENTRIES = 4_000_000  # bound on the temporary (chunk, n_templates, m*m)
+#: Bound on the temporary ``(chunk, n_templates, m * m)`` of the t-norm
+#: distances: 4 million float64 entries.
+_CHUNK_BYTES = 8 * 4_000_000
 
 
 def _as_stack(M, name, *, finite=True, square=True):
@@ -81,6 +85,14 @@ def _check_same_size(U, P):
             f"U holds {'x'.join(map(str, U.shape[1:]))} matrices but P holds "
             f"{'x'.join(map(str, P.shape[1:]))}."
         )
+
+
+def _check_pair(U, P, t, *, finite=True, square=True):
+    """``U`` and ``P`` as stacks of blocks of one size (:func:`_as_stack`), and ``t``."""
+    U = _as_stack(U, "U", finite=finite, square=square)
+    P = _as_stack(P, "P", finite=finite, square=square)
+    _check_same_size(U, P)
+    return U, P, _check_t(t)
 
 
 def _check_t(t):
@@ -147,20 +159,17 @@ def tnorm_distances(U, P, t=2.0):
     >>> tnorm_distances(U, P, t=np.inf)
     array([[0.5]])
     """
-    U = _as_stack(U, "U", finite=False, square=False)
-    P = _as_stack(P, "P", finite=False, square=False)
-    _check_same_size(U, P)
-    t = _check_t(t)
+    U, P, t = _check_pair(U, P, t, finite=False, square=False)
     u = U.reshape(U.shape[0], -1)
     p = P.reshape(P.shape[0], -1)
     out = np.empty((u.shape[0], p.shape[0]))
-    step = max(1, _CHUNK_ENTRIES // max(1, p.size))
-    for start in range(0, u.shape[0], step):
-        diff = u[start : start + step, np.newaxis, :] - p[np.newaxis]
+    # One motion's temporary is all templates' entries: p.nbytes.
+    for part in motion_slices(u.shape[0], p.nbytes, _CHUNK_BYTES):
+        diff = u[part, np.newaxis, :] - p[np.newaxis]
         if t == 2:  # the paper's default: one product, no temporary of |diff|
-            out[start : start + step] = np.sqrt(np.einsum("ncj,ncj->nc", diff, diff))
+            out[part] = np.sqrt(np.einsum("ncj,ncj->nc", diff, diff))
         else:
-            out[start : start + step] = _norm(diff, t, axis=2)
+            out[part] = _norm(diff, t, axis=2)
     return out
 
 
@@ -301,10 +310,7 @@ def log_euclidean_distances(U, P, t=2.0):
     >>> log_euclidean_distances(np.eye(2) * np.e, np.eye(2)).round(6)
     array([[1.414214]])
     """
-    U = _as_stack(U, "U")
-    P = _as_stack(P, "P")
-    _check_same_size(U, P)
-    t = _check_t(t)
+    U, P, t = _check_pair(U, P, t)
     lu = spd_function(U, np.log)
     lp = spd_function(P, np.log)
     if t != 2:
@@ -339,10 +345,7 @@ def riemann_distances(U, P, t=2.0):
     >>> riemann_distances(np.diag([np.e, 1.0]), np.eye(2))
     array([[1.]])
     """
-    U = _as_stack(U, "U")
-    P = _as_stack(P, "P")
-    _check_same_size(U, P)
-    t = _check_t(t)
+    U, P, t = _check_pair(U, P, t)
     U = spd_function(U, lambda v: v)  # floor the eigenvalues of U as well
     isq = spd_function(P, lambda v: 1.0 / np.sqrt(v))
     out = np.empty((U.shape[0], P.shape[0]))

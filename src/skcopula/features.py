@@ -28,12 +28,11 @@ from ._segments import (
     check_pyramid,
     pyramid_blocks,
     segment_bounds,
-    split_segments,
-    with_velocity,
 )
 from ._sequences import motion_lengths, validate_motions
 from .dependence import check_measures, lag_frames
 from .marginals import quantile_levels
+from .matrices import _check_lengths
 
 __all__ = ["DependenceFeatures"]
 
@@ -171,10 +170,9 @@ class DependenceFeatures(
         """
         measures, pyramid, n_quantiles, lags, time_channel, velocity = self._settings()
         motions = validate_motions(self, X, reset=True)
-        if velocity:
-            motions = with_velocity(motions)
-        split_segments(motions, max(pyramid))  # fail early on short motions
-        if lags is not None:  # and on motions too short for the largest lag
+        # Fail early on motions too short for the pyramid (or the lags below).
+        motions = _check_lengths(motions, pyramid, velocity)
+        if lags is not None:
             for length in np.unique(motion_lengths(motions)):
                 for level in pyramid:
                     segment = int(np.diff(segment_bounds(int(length), level)).min())

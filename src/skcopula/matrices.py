@@ -32,10 +32,15 @@ __all__ = ["CopulaMatrices", "MarginalQuantiles"]
 
 
 def _check_lengths(motions, pyramid, velocity):
-    """Refuse, at fit, motions too short for the pyramid (and velocities)."""
+    """Refuse, at fit, motions too short for the pyramid (and velocities).
+
+    Returns the motions the pyramid cuts: with their velocities if
+    ``velocity``.
+    """
     if velocity:
         motions = with_velocity(motions)
     split_segments(motions, max(pyramid))
+    return motions
 
 
 class CopulaMatrices(

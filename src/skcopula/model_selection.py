@@ -39,11 +39,10 @@ from inspect import signature
 import numpy as np
 from sklearn.metrics import roc_auc_score
 from sklearn.model_selection import BaseCrossValidator, StratifiedKFold
-from sklearn.pipeline import Pipeline
 from sklearn.utils import check_random_state
 from sklearn.utils.validation import check_consistent_length
 
-from ._compat import _BaseScorer, _num_samples, final_estimator
+from ._compat import _BaseScorer, _num_samples, final_estimator, through_steps
 from ._sequences import check_sequence_labels
 
 __all__ = [
@@ -839,24 +838,10 @@ def unknown_rejection_at(
 _UNKNOWN_KINDS = ("auto", "nearest", "ratio", "margin")
 
 
-def _holder_of(estimator, X, method):
-    """``(obj, Xt)`` with ``obj.method(Xt)`` the estimator's method on ``X``.
-
-    Looks through a Pipeline (transforming ``X`` by the steps before the
-    last) and a fitted search's ``best_estimator_``; ``obj`` is None when no
-    step has ``method``.
-    """
-    while not hasattr(estimator, method):
-        if isinstance(estimator, Pipeline):
-            for _, step in estimator.steps[:-1]:
-                if step is not None and step != "passthrough":
-                    X = step.transform(X)
-            estimator = estimator.steps[-1][1]
-        elif hasattr(estimator, "best_estimator_"):
-            estimator = estimator.best_estimator_
-        else:
-            return None, X
-    return estimator, X
+def _check_kind(kind):
+    """Raise a ValueError unless ``kind`` names an unknown score."""
+    if kind not in _UNKNOWN_KINDS:
+        raise ValueError(f"kind must be one of {_UNKNOWN_KINDS}; got {kind!r}.")
 
 
 def _classes(estimator):
@@ -923,10 +908,9 @@ def unknown_score(estimator, X, *, kind="auto"):
     """
     from .rejection import _score_matrix
 
-    if kind not in _UNKNOWN_KINDS:
-        raise ValueError(f"kind must be one of {_UNKNOWN_KINDS}; got {kind!r}.")
+    _check_kind(kind)
     if kind == "auto":
-        holder, Xt = _holder_of(estimator, X, "unknown_score")
+        holder, Xt = through_steps(estimator, X, "unknown_score")
         if holder is not None:
             return np.asarray(holder.unknown_score(Xt), dtype=np.float64)
         kind = "nearest"
@@ -1068,8 +1052,7 @@ def make_open_set_scorer(
         raise ValueError(
             f"response must be 'predict' or 'unknown_score'; got {response!r}."
         )
-    if kind not in _UNKNOWN_KINDS:
-        raise ValueError(f"kind must be one of {_UNKNOWN_KINDS}; got {kind!r}.")
+    _check_kind(kind)
     name = f"{getattr(metric, '__name__', 'metric')}_scorer"
     if kind != "auto":
         name = f"{name}(kind={kind!r})"

@@ -30,6 +30,7 @@ from ._compat import (
     _BaseComposition,
     _check_sample_weight,
     _fit_context,
+    fit_kwargs,
 )
 from ._persistence import VersionedPickleMixin
 from ._sequences import check_sequence_labels
@@ -178,6 +179,20 @@ def _encode_known(estimator, y, n):
             f"{sorted(set(np.asarray(y)[unknown].tolist()))!r}."
         )
     return np.searchsorted(estimator.classes_, y)
+
+
+def _training_leave_one_out(estimator, values, y, sample_weight, **distance):
+    """Leave-one-out distances of a fitted template estimator's training blocks.
+
+    ``y`` is encoded with the fitted ``classes_``, ``sample_weight`` checked
+    as in ``fit``; ``distance`` holds the ``metric``, ``t`` and
+    ``block_weights`` of :func:`~skcopula.templates.leave_one_out_distances`.
+    """
+    y_encoded = _encode_known(estimator, y, values.shape[0])
+    weights = _class_weights(sample_weight, y_encoded, estimator.classes_)
+    return leave_one_out_distances(
+        values, y_encoded, len(estimator.classes_), weights, **distance
+    )
 
 
 class NearestTemplate(TemplateClassifierMixin, BaseEstimator):
@@ -362,14 +377,11 @@ class NearestTemplate(TemplateClassifierMixin, BaseEstimator):
             ``inf`` for the only sample of positive weight of its class.
         """
         check_is_fitted(self)
-        X = self._stack(X, reset=False)
-        y_encoded = _encode_known(self, y, X.shape[0])
-        weights = _class_weights(sample_weight, y_encoded, self.classes_)
-        return leave_one_out_distances(
-            X,
-            y_encoded,
-            len(self.classes_),
-            weights,
+        return _training_leave_one_out(
+            self,
+            self._stack(X, reset=False),
+            y,
+            sample_weight,
             metric=self.metric_,
             t=self.t_,
             block_weights=self.block_weights_,
@@ -379,17 +391,6 @@ class NearestTemplate(TemplateClassifierMixin, BaseEstimator):
         tags = super().__sklearn_tags__()
         tags.input_tags.three_d_array = True
         return tags
-
-
-def _fit_member(estimator, X, y, sample_weight):
-    """Fit ``estimator``, routing ``sample_weight`` to a Pipeline's last step."""
-    if sample_weight is None:
-        return estimator.fit(X, y)
-    if isinstance(estimator, Pipeline):
-        return estimator.fit(
-            X, y, **{f"{estimator.steps[-1][0]}__sample_weight": sample_weight}
-        )
-    return estimator.fit(X, y, sample_weight=sample_weight)
 
 
 def template_leave_one_out_distances(estimator, X, y, sample_weight=None):
@@ -556,7 +557,8 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
                 f"estimator); got {self.weights!r}."
             )
         self.estimators_ = [
-            _fit_member(clone(est), X, y, sample_weight) for _, est in self.estimators
+            clone(est).fit(X, y, **fit_kwargs(est, sample_weight))
+            for _, est in self.estimators
         ]
         self.named_estimators_ = dict(zip(names, self.estimators_, strict=True))
         self.classes_ = self.estimators_[0].classes_

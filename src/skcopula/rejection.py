@@ -16,7 +16,6 @@ import numpy as np
 from scipy.sparse import issparse
 from sklearn.base import BaseEstimator, ClassifierMixin, MetaEstimatorMixin, clone
 from sklearn.model_selection import StratifiedKFold, check_cv
-from sklearn.pipeline import Pipeline
 from sklearn.utils import get_tags
 from sklearn.utils.metaestimators import available_if
 from sklearn.utils.multiclass import check_classification_targets
@@ -30,6 +29,8 @@ from ._compat import (
     _num_samples,
     _safe_indexing,
     final_estimator,
+    fit_kwargs,
+    through_steps,
 )
 from ._persistence import VersionedPickleMixin
 from ._sequences import check_sequence_labels
@@ -62,15 +63,6 @@ def _score_matrix(estimator, X, n_classes):
     return -decision
 
 
-def _fit_kwargs(estimator, sample_weight):
-    """``fit`` keyword arguments passing ``sample_weight`` to the final step."""
-    if sample_weight is None:
-        return {}
-    if isinstance(estimator, Pipeline):
-        return {f"{estimator.steps[-1][0]}__sample_weight": sample_weight}
-    return {"sample_weight": sample_weight}
-
-
 def _estimator_has(name):
     """``available_if`` check: the (fitted, else given) estimator has ``name``."""
     return lambda self: hasattr(
@@ -94,23 +86,6 @@ def _offset(scores):
     return min(0.0, float(finite.min())) if finite.size else 0.0
 
 
-def _through_steps(estimator, X):
-    """The final estimator of ``estimator`` and ``X`` as the steps before it pass it on.
-
-    Pipelines transform ``X`` through every step but the last and recurse
-    into it; fitted searches recurse into ``best_estimator_`` (as
-    :func:`~skcopula._compat.final_estimator` unwraps them).
-    """
-    if isinstance(estimator, Pipeline):
-        for _, step in estimator.steps[:-1]:
-            if step is not None and step != "passthrough":
-                X = step.transform(X)
-        return _through_steps(estimator.steps[-1][1], X)
-    if hasattr(estimator, "best_estimator_"):
-        return _through_steps(estimator.best_estimator_, X)
-    return estimator, X
-
-
 def _rejection_matrix(estimator, X):
     """Scores to every class that a rejection thresholds, or None.
 
@@ -121,7 +96,7 @@ def _rejection_matrix(estimator, X):
     """
     if not hasattr(final_estimator(estimator), "unknown_distances"):
         return None
-    final, Z = _through_steps(estimator, X)
+    final, Z = through_steps(estimator, X)
     return np.asarray(final.unknown_distances(Z), dtype=np.float64)
 
 
@@ -529,7 +504,7 @@ class OpenSetClassifier(
         self, X, y_encoded, sample_weight, method="leave_one_out_distances"
     ):
         """Held-out scores from the final step's leave-one-out distances."""
-        final, Z = _through_steps(self.estimator_, X)
+        final, Z = through_steps(self.estimator_, X)
         y = self.classes_[y_encoded]
         kwargs = {} if sample_weight is None else {"sample_weight": sample_weight}
         scores = np.asarray(getattr(final, method)(Z, y, **kwargs), float)
@@ -562,7 +537,7 @@ class OpenSetClassifier(
             model.fit(
                 _safe_indexing(X, train),
                 self.classes_[y_encoded[train]],
-                **_fit_kwargs(model, weights),
+                **fit_kwargs(model, weights),
             )
             fold_classes = np.searchsorted(self.classes_, model.classes_)
             S = _score_matrix(model, _safe_indexing(X, test), fold_classes.size)
@@ -686,7 +661,7 @@ class OpenSetClassifier(
         if sample_weight is not None:
             sample_weight = np.asarray(sample_weight, dtype=np.float64)
         self.estimator_ = clone(self.estimator).fit(
-            X, y, **_fit_kwargs(self.estimator, sample_weight)
+            X, y, **fit_kwargs(self.estimator, sample_weight)
         )
         self.classes_ = np.asarray(self.estimator_.classes_)
         self.unknown_label_ = resolve_unknown_label(
