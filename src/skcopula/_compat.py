@@ -77,13 +77,7 @@ def final_estimator(estimator):
     >>> final_estimator(make_pipeline(StandardScaler(), LogisticRegression()))
     LogisticRegression()
     """
-    while True:
-        if isinstance(estimator, Pipeline):
-            estimator = estimator[-1]
-        elif hasattr(estimator, "best_estimator_"):
-            estimator = estimator.best_estimator_
-        else:
-            return estimator
+    return _unwrap(estimator, _NO_INPUT, None)[0]
 
 
 def through_steps(estimator, X, method=None):
@@ -125,11 +119,21 @@ def through_steps(estimator, X, method=None):
     >>> final, Xt.tolist()
     (LogisticRegression(), [[-2.0]])
     """
+    return _unwrap(estimator, X, method)
+
+
+#: The input of :func:`final_estimator`'s walk: none, nothing is transformed.
+_NO_INPUT = object()
+
+
+def _unwrap(estimator, X, method):
+    """The one walk of :func:`final_estimator` and :func:`through_steps`."""
     while method is None or not hasattr(estimator, method):
         if isinstance(estimator, Pipeline):
-            for _, step in estimator.steps[:-1]:
-                if step is not None and step != "passthrough":
-                    X = step.transform(X)
+            if X is not _NO_INPUT:
+                for _, step in estimator.steps[:-1]:
+                    if step is not None and step != "passthrough":
+                        X = step.transform(X)
             estimator = estimator.steps[-1][1]
         elif hasattr(estimator, "best_estimator_"):
             estimator = estimator.best_estimator_
