@@ -150,15 +150,16 @@ class CopulaTemplateClassifier(
         self.unknown_label = unknown_label
         self.n_jobs = n_jobs
 
+    def _dependence(self, motions, measure):
+        """Dependence matrices of validated motions, chunks of them in threads."""
+        return map_chunks(
+            lambda part: _dependence_validated(part, measure), motions, self.n_jobs
+        )
+
     def _matrices(self, X, *, reset):
         """Validate the motions (once) and compute their dependence matrices."""
         motions = validate_motions(self, X, reset=reset)
-        measure = self.measure if reset else self.measure_
-
-        def compute(part):
-            return _dependence_validated(part, measure)
-
-        return map_chunks(compute, motions, self.n_jobs)
+        return self._dependence(motions, self.measure if reset else self.measure_)
 
     @_fit_context(prefer_skip_nested_validation=True)
     def fit(self, X, y, sample_weight=None):
@@ -210,11 +211,7 @@ class CopulaTemplateClassifier(
         m = self.templates_.shape[1]
         out = np.empty((len(motions), len(self.templates_)))
         for block in motion_slices(len(motions), 8 * m * m, _BLOCK_BYTES):
-            part = map_chunks(
-                lambda chunk: _dependence_validated(chunk, self.measure_),
-                motions[block],
-                self.n_jobs,
-            )
+            part = self._dependence(motions[block], self.measure_)
             out[block] = tnorm_distances(part, self.templates_, self.t_)
         return out
 
