@@ -5,7 +5,7 @@ import pytest
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
 from sklearn.linear_model import LogisticRegression, RidgeClassifier
 from sklearn.model_selection import StratifiedKFold
-from sklearn.pipeline import make_pipeline
+from sklearn.pipeline import Pipeline, make_pipeline
 from sklearn.utils._param_validation import InvalidParameterError
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
@@ -194,6 +194,15 @@ def test_open_set_pipeline_transforms_before_leave_one_out():
     np.testing.assert_allclose(clf.held_out_scores_, _brute_loo(3.0 * X, y))
     plain = OpenSetClassifier(CentroidTemplates()).fit(X, y)
     np.testing.assert_allclose(clf.thresholds_, 3.0 * plain.thresholds_)
+
+
+def test_open_set_nested_pipeline_skips_passthrough_steps():
+    """Passthrough and None steps pass the motions on; nested Pipelines are entered."""
+    X, y = _blobs([10, 10])
+    inner = Pipeline([("skip", None), ("templates", CentroidTemplates())])
+    pipe = Pipeline([("scale", Scale(3.0)), ("pass", "passthrough"), ("inner", inner)])
+    clf = OpenSetClassifier(pipe).fit(X, y)
+    np.testing.assert_allclose(clf.held_out_scores_, _brute_loo(3.0 * X, y))
 
 
 def test_open_set_sample_weight_reaches_template_and_held_out():
