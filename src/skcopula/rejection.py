@@ -429,8 +429,8 @@ class OpenSetClassifier(
     classes of seven public recordings (training on one part in four,
     five to twenty motions per class), per-class quantiles of their own
     scores at ``reject_rate=0.05`` rejected up to 15% of the known test
-    motions and this rule 2.7-9.2%. It assumes that the classes' held-out
-    scores differ in scale more than in shape.
+    motions (four splits) and this rule 4.2-7.1% (12 splits). It assumes
+    that the classes' held-out scores differ in scale more than in shape.
 
     The location rule. A decision score has no natural zero: a constant
     added to every class's decision changes nothing, but would change every
