@@ -5,6 +5,7 @@ import warnings
 import numpy as np
 import pytest
 from scipy.stats import spearmanr
+from sklearn.model_selection import GridSearchCV
 from sklearn.pipeline import make_pipeline
 
 from skcopula import (
@@ -299,6 +300,39 @@ def test_fusion_leave_one_out_through_pipelines():
         for est, s in zip(fusion.estimators_, fusion.scales_, strict=True)
     ]
     np.testing.assert_allclose(fusion.leave_one_out_distances(X, y), sum(parts))
+
+
+def test_template_leave_one_out_through_nested_pipeline_and_search():
+    """A template estimator inside a nested Pipeline or a fitted search gives its own."""
+    X, y = _dataset()
+    flat = make_pipeline(CopulaMatrices(), NearestTemplate()).fit(X, y)
+    expected = template_leave_one_out_distances(flat, X, y)
+    nested = make_pipeline(
+        "passthrough", make_pipeline(CopulaMatrices(), NearestTemplate())
+    ).fit(X, y)
+    np.testing.assert_array_equal(
+        template_leave_one_out_distances(nested, X, y), expected
+    )
+    search = GridSearchCV(
+        make_pipeline(CopulaMatrices(), NearestTemplate()),
+        {"nearesttemplate__t": [2.0]},
+        cv=2,
+    ).fit(X, y)
+    np.testing.assert_array_equal(
+        template_leave_one_out_distances(search, X, y), expected
+    )
+
+
+def test_template_leave_one_out_refuses_estimator_without_templates():
+    """An estimator without leave_one_out_distances is named in a TypeError."""
+    from sklearn.linear_model import LogisticRegression
+
+    X = np.random.default_rng(0).normal(size=(6, 2))
+    model = make_pipeline("passthrough", LogisticRegression()).fit(
+        X, [0, 0, 0, 1, 1, 1]
+    )
+    with pytest.raises(TypeError, match="got LogisticRegression"):
+        template_leave_one_out_distances(model, X, [0, 0, 0, 1, 1, 1])
 
 
 def test_leave_one_out_refuses_unknown_labels():

@@ -18,7 +18,6 @@ from numbers import Real
 import numpy as np
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
 from sklearn.exceptions import DataConversionWarning
-from sklearn.pipeline import Pipeline
 from sklearn.preprocessing import LabelEncoder
 from sklearn.utils.extmath import softmax
 from sklearn.utils.multiclass import type_of_target
@@ -30,7 +29,9 @@ from ._compat import (
     _BaseComposition,
     _check_sample_weight,
     _fit_context,
+    final_estimator,
     fit_kwargs,
+    through_steps,
 )
 from ._persistence import VersionedPickleMixin
 from ._sequences import check_sequence_labels
@@ -397,13 +398,14 @@ def template_leave_one_out_distances(estimator, X, y, sample_weight=None):
     """Leave-one-out distances of a fitted template estimator or pipeline.
 
     A Pipeline transforms ``X`` through its fitted steps before the last
-    (``pipe[:-1]``), whose ``leave_one_out_distances`` then takes the result;
-    any other estimator is asked directly.
+    (``pipe[:-1]``), whose ``leave_one_out_distances`` then takes the result,
+    through nested Pipelines and fitted searches (their
+    ``best_estimator_``) alike; any other estimator is asked directly.
 
     Parameters
     ----------
     estimator : estimator
-        A fitted template estimator, or a Pipeline ending with one.
+        A fitted template estimator, or a Pipeline or search ending with one.
     X : collection of motions
         Its training input.
     y : array-like of shape (n,)
@@ -414,6 +416,11 @@ def template_leave_one_out_distances(estimator, X, y, sample_weight=None):
     Returns
     -------
     distances : ndarray of shape (n,)
+
+    Raises
+    ------
+    TypeError
+        If no estimator on the way has ``leave_one_out_distances``.
 
     Examples
     --------
@@ -426,10 +433,14 @@ def template_leave_one_out_distances(estimator, X, y, sample_weight=None):
     >>> template_leave_one_out_distances(pipe, X, [0, 0, 0, 1, 1, 1]).shape
     (6,)
     """
-    if isinstance(estimator, Pipeline):
-        X = estimator[:-1].transform(X)
-        estimator = estimator[-1]
-    return estimator.leave_one_out_distances(X, y, sample_weight)
+    holder, Xt = through_steps(estimator, X, "leave_one_out_distances")
+    if holder is None:
+        raise TypeError(
+            "template_leave_one_out_distances needs a template estimator (with "
+            "leave_one_out_distances), or a Pipeline or search ending with one; "
+            f"got {type(final_estimator(estimator)).__name__}."
+        )
+    return holder.leave_one_out_distances(Xt, y, sample_weight)
 
 
 class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
