@@ -106,6 +106,18 @@ def _chunks(n_motions, bytes_per_motion):
     return motion_slices(n_motions, bytes_per_motion, _CHUNK_BYTES)
 
 
+def _is_integral(values):
+    """Whether every value of an array is an integer.
+
+    The first row is checked alone first, so that real-valued data (the
+    usual case after re-sampling) cost one row, not one pass over the array.
+    """
+    head = values[:1]
+    return bool(
+        np.array_equal(head, np.rint(head)) and np.array_equal(values, np.rint(values))
+    )
+
+
 def _sort_rows(values):
     """Sort every row of a 2-D array; return ``(order, sorted_values)``.
 
@@ -118,21 +130,21 @@ def _sort_rows(values):
     n_frames = values.shape[1]
     row_start = np.arange(0, values.size, n_frames).reshape(-1, 1)
     bits = max(1, int(n_frames - 1).bit_length())
-    low, high = values.min(), values.max()
-    # Below 2**53 the shifted integers are exact in float64, and below
-    # 2**(62 - bits) the packed keys fit in an int64.
-    small = high - low < 2.0 ** min(53, 62 - bits)
-    if small and np.array_equal(values, np.rint(values)):
-        keys = (values - low).astype(np.int64)
-        keys <<= bits
-        keys |= np.arange(n_frames)
-        keys.sort(axis=-1)
-        order = keys & ((1 << bits) - 1)
-        keys >>= bits
-        sorted_values = keys
-    else:
+    sorted_values = None
+    if _is_integral(values):
+        low, high = values.min(), values.max()
+        # Below 2**53 the shifted integers are exact in float64, and below
+        # 2**(62 - bits) the packed keys fit in an int64.
+        if high - low < 2.0 ** min(53, 62 - bits):
+            keys = (values - low).astype(np.int64)
+            keys <<= bits
+            keys |= np.arange(n_frames)
+            keys.sort(axis=-1)
+            order = keys & ((1 << bits) - 1)
+            keys >>= bits
+            sorted_values = keys
+    if sorted_values is None:
         order = np.argsort(values, axis=-1)
-        sorted_values = None
     order += row_start
     order = order.ravel()
     if sorted_values is None:
@@ -140,38 +152,69 @@ def _sort_rows(values):
     return order, sorted_values.ravel()
 
 
-def _centred_midranks(batch):
-    """Mid-ranks minus their mean, channel-major: ``(n, T, m)`` -> ``(n, m, T)``.
+def _midranks_block(values, out):
+    """Centred mid-ranks of the rows of one small block, written into ``out``.
 
-    One sort of every channel (see :func:`_sort_rows`). In sorted order a run
-    of equal values (a tie group) occupies positions ``start .. start +
-    count - 1`` and every member gets the mid-rank ``start + (count - 1) /
-    2``; the result is scattered back to the original frame order. Mid-ranks
-    are half-integers and so is their mean ``(T - 1) / 2`` (0-based), hence
-    every value here is exact in float64.
+    ``values`` and ``out`` are C-contiguous ``(rows, T)``. One sort of every
+    row (see :func:`_sort_rows`). In sorted order a run of equal values (a
+    tie group) occupies positions ``start .. start + count - 1`` of its row
+    and every member gets the mid-rank ``start + (count - 1) / 2``, here
+    minus the mean rank ``(T - 1) / 2`` (0-based); one value per tie group
+    is computed and repeated over the group, then scattered back to the
+    frame order. Mid-ranks are half-integers and so is their mean, hence
+    every value is exact in float64.
     """
-    values = np.ascontiguousarray(batch.transpose(0, 2, 1))
-    shape = values.shape
-    n_frames = shape[-1]
+    n_frames = values.shape[1]
     size = values.size
-    order, sorted_values = _sort_rows(values.reshape(-1, n_frames))
+    flat = out.reshape(-1)
+    order, sorted_values = _sort_rows(values)
     new_group = np.empty(size, dtype=bool)
     np.not_equal(sorted_values[1:], sorted_values[:-1], out=new_group[1:])
     new_group[::n_frames] = True
-    ranks = np.empty(size)
-    if new_group.all():  # no ties: the ordinal rank is the mid-rank
-        ranks[order] = np.tile(
-            np.arange(n_frames) - (n_frames - 1) / 2, size // n_frames
-        )
-        return ranks.reshape(shape)
     starts = np.flatnonzero(new_group)
+    centre = (n_frames - 1) / 2
+    if starts.size == size:  # no ties: the ordinal rank is the mid-rank
+        flat[order] = np.tile(np.arange(n_frames) - centre, size // n_frames)
+        return out
     counts = np.diff(starts, append=size)
-    # Mid-ranks as positions in the flattened batch, then shifted per row.
-    ranks[order] = np.repeat(starts + (counts - 1) * 0.5, counts)
-    ranks = ranks.reshape(shape)
-    ranks -= np.arange(0, size, n_frames).reshape(shape[:-1] + (1,))
-    ranks -= (n_frames - 1) / 2
-    return ranks
+    # Positions in the row (every row starts a tie group), exact half-integers.
+    mids = (starts % n_frames) + ((counts - 1) * 0.5 - centre)
+    flat[order] = np.repeat(mids, counts)
+    return out
+
+
+def _centred_midranks_rows(values, out=None):
+    """Centred mid-ranks of every row of a 2-D array ``(rows, T)``.
+
+    The rows are ranked a cache-sized block at a time
+    (:func:`_midranks_block`); ``out`` (C-contiguous float64 ``(rows, T)``)
+    receives them when given.
+    """
+    values = np.ascontiguousarray(values, dtype=np.float64)
+    if out is None:
+        out = np.empty(values.shape)
+    for part in _chunks(len(values), 8 * values.shape[1]):
+        _midranks_block(values[part], out[part])
+    return out
+
+
+def _centred_midranks(batch):
+    """Mid-ranks minus their mean, channel-major: ``(n, T, m)`` -> ``(n, m, T)``.
+
+    Every channel of every motion is ranked over its frames with mid-ranks
+    (average ranks of ties, as :func:`scipy.stats.rankdata`), minus their
+    mean ``(T - 1) / 2`` (0-based); see :func:`_midranks_block`. The motions
+    are transposed and ranked a cache-sized chunk at a time. Every value is
+    a half-integer, exact in float64.
+    """
+    n, n_frames, m = batch.shape
+    out = np.empty((n, m, n_frames))
+    for part in _chunks(n, 8 * n_frames * m):
+        values = np.ascontiguousarray(batch[part].transpose(0, 2, 1))
+        _midranks_block(
+            values.reshape(-1, n_frames), out[part].reshape(-1, n_frames)
+        )
+    return out
 
 
 def _normalised_gram(gram, weights, col_weights=None):

@@ -65,7 +65,7 @@ from ._sequences import (
     motion_slices,
     validate_motions,
 )
-from .dependence import _centred_midranks
+from .dependence import _centred_midranks_rows, _chunks
 from .features import DependenceFeatures
 from .marginals import quantile_levels
 from .preprocessing import LowPassResampler, low_pass
@@ -181,22 +181,45 @@ def _serial_points(lengths, n_points):
     return int(np.clip(median, n_points, max(n_points, SERIAL_MAX_POINTS)))
 
 
-def _rank_autocorrelation(V, lags):
-    """Serial rank correlation of every channel at every lag (in frames).
+def _velocity_rows(S):
+    """Channel-major positions and first differences, ``(n, 2 m, T - 1)``.
 
-    With ``c`` the centred mid-ranks of a channel over the whole motion,
-    ``r_d = sum_t c[t] c[t + d] / sum_t c[t]^2`` (the classic rank
-    autocorrelation coefficient: one ranking per channel serves every lag);
-    a constant channel has 0.
+    The rows :func:`_velocity` would give after a transpose, built in one
+    pass: ``S[:, 1:]`` and ``S[:, 1:] - S[:, :-1]`` (the subtraction of
+    :func:`numpy.diff`, so the same values bit for bit).
     """
-    c = _centred_midranks(V)  # (n, channels, frames)
-    norm = np.einsum("nct,nct->nc", c, c)
-    safe = np.where(norm > 0, norm, 1.0)
-    out = []
-    for d in lags:
-        cov = np.einsum("nct,nct->nc", c[:, :, :-d], c[:, :, d:])
-        out.append(np.where(norm > 0, cov / safe, 0.0))
-    return np.concatenate(out, axis=1)
+    St = S.transpose(0, 2, 1)
+    n, m, T = St.shape
+    rows = np.empty((n, 2 * m, T - 1))
+    rows[:, :m] = St[:, :, 1:]
+    np.subtract(St[:, :, 1:], St[:, :, :-1], out=rows[:, m:])
+    return rows
+
+
+def _rank_autocorrelation(S, lags):
+    """Serial rank correlation of every channel and velocity at every lag.
+
+    ``S`` are re-sampled motions ``(n, T, m)``; the channels are their
+    positions and velocities (:func:`_velocity`) over the last ``T - 1``
+    frames. With ``c`` the centred mid-ranks of a channel over the whole
+    motion, ``r_d = sum_t c[t] c[t + d] / sum_t c[t]^2`` (the classic rank
+    autocorrelation coefficient: one ranking per channel serves every lag,
+    in frames); a constant channel has 0. Columns lag by lag, channels
+    within. The motions are ranked and multiplied a cache-sized chunk at a
+    time; the sums are of products of half-integers, exact in any order.
+    """
+    n, T, m = S.shape
+    frames = T - 1
+    out = np.empty((n, 2 * m, len(lags)))
+    for part in _chunks(n, 8 * 2 * m * frames):
+        c = _centred_midranks_rows(_velocity_rows(S[part]).reshape(-1, frames))
+        norm = np.einsum("rt,rt->r", c, c)
+        safe = np.where(norm > 0, norm, 1.0)
+        block = out[part].reshape(-1, len(lags))
+        for j, d in enumerate(lags):
+            cov = np.einsum("rt,rt->r", c[:, :-d], c[:, d:])
+            block[:, j] = np.where(norm > 0, cov / safe, 0.0)
+    return out.transpose(0, 2, 1).reshape(n, -1)
 
 
 def _segment_quantiles(V):
@@ -247,7 +270,7 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
                 blocks.append(self.lagged_.transform(Z))
             elif view == "autocorrelation":
                 S = self.serial_resampler_.transform(motions)
-                blocks.append(_rank_autocorrelation(_velocity(S), self.serial_lags_))
+                blocks.append(_rank_autocorrelation(S, self.serial_lags_))
             elif view == "quantiles":
                 q = _quantiles(_velocity(Z), N_QUANTILES)
                 blocks.append(q.reshape(len(Z), -1))
