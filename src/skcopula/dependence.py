@@ -211,9 +211,7 @@ def _centred_midranks(batch):
     out = np.empty((n, m, n_frames))
     for part in _chunks(n, 8 * n_frames * m):
         values = np.ascontiguousarray(batch[part].transpose(0, 2, 1))
-        _midranks_block(
-            values.reshape(-1, n_frames), out[part].reshape(-1, n_frames)
-        )
+        _midranks_block(values.reshape(-1, n_frames), out[part].reshape(-1, n_frames))
     return out
 
 
