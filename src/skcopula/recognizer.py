@@ -60,6 +60,7 @@ from sklearn.utils.validation import check_is_fitted
 
 from ._persistence import VersionedPickleMixin
 from ._sequences import (
+    check_motions,
     check_sequence_labels,
     mark_time_major,
     motion_slices,
@@ -136,6 +137,31 @@ def _quantiles(V, n_quantiles):
     frac = (position - low)[None, :, None]
     q = S[:, low] * (1.0 - frac) + S[:, high] * frac
     return q.transpose(0, 2, 1)
+
+
+def _resample_linear(motions, n_points):
+    """Validated motions linearly re-sampled to ``n_points`` frames, in one pass.
+
+    The values of ``LowPassResampler(n_points, cutoff=None,
+    method="linear").transform`` bit for bit (the same grid from
+    :func:`numpy.linspace`, the same products and sum), computed for all the
+    motions of a batch at once rather than one motion at a time: the motions
+    are one ``(frames, channels)`` table and every re-sampled frame is a pair
+    of its rows.
+    """
+    if isinstance(motions, np.ndarray):
+        n, T, m = motions.shape
+        table = motions.reshape(n * T, m)
+        frames = np.full(n, T, dtype=np.intp)
+    else:
+        table = np.concatenate(motions)
+        frames = np.array([len(x) for x in motions], dtype=np.intp)
+    first = np.cumsum(frames) - frames
+    grid = np.linspace(0.0, frames - 1.0, n_points, axis=1)  # (n, n_points)
+    left = np.minimum(np.floor(grid).astype(np.intp), (frames - 2)[:, None])
+    frac = (grid - left)[:, :, np.newaxis]
+    left += first[:, None]
+    return table[left] * (1.0 - frac) + table[left + 1] * frac
 
 
 def _velocity(Z):
@@ -261,21 +287,25 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         blocks = []
         if self.cutoff is not None:  # one filter for both re-samplings
             motions = low_pass(motions, cutoff=self.cutoff)
-        # re-sampled motions: 64 frames may be fewer than the channels
-        Z = mark_time_major(self.resampler_.transform(motions))
+        # The re-samplings of resampler_ and serial_resampler_, batched; 64
+        # frames may be fewer than the channels.
+        Z = mark_time_major(_resample_linear(motions, self.resampler_.n_points))
+        velocity = None
         for view in self.views:
+            if view in ("quantiles", "segments") and velocity is None:
+                velocity = _velocity(Z)
             if view == "dependence":
                 blocks.append(self.dependence_.transform(Z))
             elif view == "lagged":
                 blocks.append(self.lagged_.transform(Z))
             elif view == "autocorrelation":
-                S = self.serial_resampler_.transform(motions)
+                S = _resample_linear(motions, self.serial_resampler_.n_points)
                 blocks.append(_rank_autocorrelation(S, self.serial_lags_))
             elif view == "quantiles":
-                q = _quantiles(_velocity(Z), N_QUANTILES)
+                q = _quantiles(velocity, N_QUANTILES)
                 blocks.append(q.reshape(len(Z), -1))
             elif view == "segments":
-                blocks.append(_segment_quantiles(_velocity(Z)))
+                blocks.append(_segment_quantiles(velocity))
             else:
                 q = _quantiles(_increments(Z), N_QUANTILES)
                 blocks.append(q.reshape(len(Z), -1))
@@ -348,6 +378,7 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         return _batches(n_motions, values)
 
     def _unscaled(self, motions):
+        motions, _ = check_motions(motions)
         out = np.empty((len(motions), self.n_features_out_))
         for batch in self._batches(len(motions)):
             out[batch] = self._raw(motions[batch])
