@@ -415,3 +415,72 @@ def test_serial_lags_are_octaves_up_to_half():
     assert serial_lags(2) == (1,)
     assert serial_lags(64) == (1, 2, 4, 8, 16, 32)
     assert serial_lags(63) == (1, 2, 4, 8, 16)
+
+
+@pytest.mark.filterwarnings("ignore::skcopula.exceptions.ChannelMajorWarning")
+def test_recognizer_resample_linear_equals_lowpassresampler():
+    """The views' batched re-sampling is LowPassResampler's, bit for bit."""
+    from skcopula import LowPassResampler
+    from skcopula.recognizer import _resample_linear
+
+    rng = np.random.default_rng(0)
+    lengths = [2, 3, 5, 63, 64, 65, 100, 255, 256, 257, 401, 999]
+    ragged = [np.round(rng.normal(size=(n, 4)) * 50) for n in lengths]
+    equal = np.round(rng.normal(size=(6, 211, 4)) * 50) / 7
+    for motions in (ragged, equal, list(equal)):
+        for n_points in (5, 64, 206, 256, 300):
+            resampler = LowPassResampler(n_points, cutoff=None, method="linear")
+            expected = resampler.fit(motions).transform(motions)
+            assert np.array_equal(_resample_linear(motions, n_points), expected)
+
+
+def _serial_reference(S, lags):
+    """The serial view from scipy mid-ranks of positions and velocities."""
+    from scipy.stats import rankdata
+
+    V = np.concatenate([S[:, 1:], np.diff(S, axis=1)], axis=2)
+    c = rankdata(V, axis=1) - (V.shape[1] + 1) / 2
+    norm = np.einsum("ntc,ntc->nc", c, c)
+    columns = []
+    for d in lags:
+        cov = np.einsum("ntc,ntc->nc", c[:, :-d], c[:, d:])
+        columns.append(np.where(norm > 0, cov / np.where(norm > 0, norm, 1.0), 0.0))
+    return np.concatenate(columns, axis=1)
+
+
+@pytest.mark.parametrize("kind", ["tied", "untied"])
+def test_recognizer_rank_autocorrelation_equals_scipy_formula(kind, monkeypatch):
+    """The serial view is the rankdata formula bit for bit, chunked or not."""
+    from skcopula import dependence
+    from skcopula.recognizer import _rank_autocorrelation
+
+    rng = np.random.default_rng(1)
+    S = rng.normal(size=(9, 256, 5)).cumsum(axis=1)
+    if kind == "tied":  # glove-like: quantised, flat stretches, a still joint
+        S = np.round(S)
+        S[:, 100:140] = S[:, 100:101]
+        S[3, :, 2] = 4.0
+    lags = serial_lags(255)
+    expected = _serial_reference(S, lags)
+    assert np.array_equal(_rank_autocorrelation(S, lags), expected)
+    monkeypatch.setattr(dependence, "_CHUNK_BYTES", 1)  # one motion at a time
+    assert np.array_equal(_rank_autocorrelation(S, lags), expected)
+    if kind == "tied":  # the still joint and its velocity have 0 at every lag
+        assert np.all(expected[3].reshape(len(lags), 10)[:, [2, 7]] == 0.0)
+
+
+def test_recognizer_views_equal_the_resamplers_and_views_one_by_one():
+    """The feature table of ragged motions is the one of motions alone."""
+    X, y = _data(lengths=(40, 300))
+    model = CopulaRecognizer().fit(X, y)
+    views = model.pipeline_["views"]
+    whole = views.transform(X)
+    alone = np.concatenate([views.transform(X[i : i + 1]) for i in range(3)])
+    assert np.array_equal(whole[:3], alone)
+    # The serial view of the batch is that of resampler_'s re-sampled motions.
+    from skcopula.recognizer import _rank_autocorrelation
+
+    S = views.serial_resampler_.transform(X)
+    serial = _rank_autocorrelation(S, views.serial_lags_)
+    columns = views.view_slices_[VIEWS.index("autocorrelation")]
+    assert np.array_equal(whole[:, columns], serial / views.scale_[columns])

@@ -176,9 +176,12 @@ def _midranks_block(values, out):
     if starts.size == size:  # no ties: the ordinal rank is the mid-rank
         flat[order] = np.tile(np.arange(n_frames) - centre, size // n_frames)
         return out
-    counts = np.diff(starts, append=size)
+    counts = np.empty_like(starts)
+    np.subtract(starts[1:], starts[:-1], out=counts[:-1])
+    counts[-1] = size - starts[-1]
     # Positions in the row (every row starts a tie group), exact half-integers.
-    mids = (starts % n_frames) + ((counts - 1) * 0.5 - centre)
+    mids = starts - (starts // n_frames) * n_frames
+    mids = mids + ((counts - 1) * 0.5 - centre)
     flat[order] = np.repeat(mids, counts)
     return out
 
