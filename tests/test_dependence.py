@@ -496,7 +496,15 @@ def _counted_centred_midranks(batch):
 
 @pytest.mark.parametrize(
     "kind",
-    ["untied", "integers", "few-levels", "fractions", "tiny", "signed-zeros"],
+    [
+        "untied",
+        "few-ties",
+        "integers",
+        "few-levels",
+        "fractions",
+        "tiny",
+        "signed-zeros",
+    ],
 )
 @pytest.mark.parametrize("n_frames", [1, 2, 3, 17, 64, 255])
 def test_centred_midranks_equal_rankdata_tied_and_untied(kind, n_frames):
@@ -505,6 +513,10 @@ def test_centred_midranks_equal_rankdata_tied_and_untied(kind, n_frames):
     shape = (7, n_frames, 5)
     if kind == "untied":
         X = rng.normal(size=shape)
+    elif kind == "few-ties":  # a few values shared within a channel
+        X = rng.normal(size=shape)
+        X[rng.random(shape) < 0.08] = 0.5
+        X[:, -1] = X[:, 0]
     elif kind == "integers":  # quantised sensors: the packed-key sort
         X = rng.integers(-40, 40, size=shape).astype(np.float64)
     elif kind == "few-levels":  # heavy ties and constant channels
@@ -550,3 +562,21 @@ def test_centred_midranks_equal_rankdata_on_quantised_motions(motion):
         assert np.array_equal(
             dependence._centred_midranks(batch), _scipy_centred_midranks(batch)
         )
+
+
+def test_centred_midranks_few_and_many_ties_take_both_paths(monkeypatch):
+    """Few ties mend the ordinal ranks, many ties rank by group; both exact."""
+    calls = []
+    mend = dependence._mend_ties
+    monkeypatch.setattr(
+        dependence, "_mend_ties", lambda *a: calls.append(1) or mend(*a)
+    )
+    rng = np.random.default_rng(5)
+    few = rng.normal(size=(4, 200, 3))
+    few[:, 50:60] = few[:, 50:51]  # one tie group of ten frames per channel
+    many = np.round(few * 2)
+    for X, mended in ((few, True), (many, False)):
+        calls.clear()
+        ranks = dependence._centred_midranks(X)
+        assert np.array_equal(ranks, _scipy_centred_midranks(X))
+        assert bool(calls) == mended

@@ -109,12 +109,15 @@ def _chunks(n_motions, bytes_per_motion):
 def _is_integral(values):
     """Whether every value of an array is an integer.
 
-    The first row is checked alone first, so that real-valued data (the
-    usual case after re-sampling) cost one row, not one pass over the array.
+    A strided sample of the values is checked first, so that real-valued
+    data (the usual case after re-sampling) cost a few values, not a pass
+    over the array.
     """
-    head = values[:1]
+    flat = values.reshape(-1)
+    sample = flat[:: max(1, flat.size // 64)]
     return bool(
-        np.array_equal(head, np.rint(head)) and np.array_equal(values, np.rint(values))
+        np.array_equal(sample, np.rint(sample))
+        and np.array_equal(values, np.rint(values))
     )
 
 
@@ -152,6 +155,33 @@ def _sort_rows(values):
     return order, sorted_values.ravel()
 
 
+def _mend_ties(ranks, new_group):
+    """Give every tie group of sorted ordinal ranks its mid-rank, in place.
+
+    ``ranks`` are the centred ordinal ranks of a block in sorted order and
+    ``new_group`` marks the first position of every run of equal values.
+    The later members of the groups are consecutive positions; each run of
+    them, with the position before it (the group's first member), is one
+    group, whose mid-rank is its first member's rank plus half its size
+    minus one. Only the tied positions are touched.
+    """
+    later = np.flatnonzero(~new_group)
+    first = np.empty(later.size, dtype=bool)
+    first[0] = True
+    np.not_equal(later[1:], later[:-1] + 1, out=first[1:])
+    run = np.flatnonzero(first)  # where each group's later members begin
+    heads = later[run] - 1
+    ends = np.empty_like(heads)
+    ends[:-1] = later[run[1:] - 1]
+    ends[-1] = later[-1]
+    mids = ranks[heads] + (ends - heads) * 0.5
+    sizes = np.empty_like(run)
+    np.subtract(run[1:], run[:-1], out=sizes[:-1])
+    sizes[-1] = later.size - run[-1]
+    ranks[later] = np.repeat(mids, sizes)
+    ranks[heads] = mids
+
+
 def _midranks_block(values, out):
     """Centred mid-ranks of the rows of one small block, written into ``out``.
 
@@ -159,10 +189,13 @@ def _midranks_block(values, out):
     row (see :func:`_sort_rows`). In sorted order a run of equal values (a
     tie group) occupies positions ``start .. start + count - 1`` of its row
     and every member gets the mid-rank ``start + (count - 1) / 2``, here
-    minus the mean rank ``(T - 1) / 2`` (0-based); one value per tie group
-    is computed and repeated over the group, then scattered back to the
-    frame order. Mid-ranks are half-integers and so is their mean, hence
-    every value is exact in float64.
+    minus the mean rank ``(T - 1) / 2`` (0-based), then the ranks are
+    scattered back to the frame order. With few ties (at most a quarter of
+    the values after the first of their group) the ordinal ranks are
+    mended group by group (:func:`_mend_ties`); otherwise one value per tie
+    group is computed and repeated over the group. Mid-ranks are
+    half-integers and so is their mean, hence every value is exact in
+    float64, whichever way it is computed.
     """
     n_frames = values.shape[1]
     size = values.size
@@ -171,11 +204,15 @@ def _midranks_block(values, out):
     new_group = np.empty(size, dtype=bool)
     np.not_equal(sorted_values[1:], sorted_values[:-1], out=new_group[1:])
     new_group[::n_frames] = True
-    starts = np.flatnonzero(new_group)
+    n_groups = np.count_nonzero(new_group)
     centre = (n_frames - 1) / 2
-    if starts.size == size:  # no ties: the ordinal rank is the mid-rank
-        flat[order] = np.tile(np.arange(n_frames) - centre, size // n_frames)
+    if 4 * (size - n_groups) <= size:
+        ranks = np.tile(np.arange(n_frames) - centre, size // n_frames)
+        if n_groups < size:
+            _mend_ties(ranks, new_group)
+        flat[order] = ranks
         return out
+    starts = np.flatnonzero(new_group)
     counts = np.empty_like(starts)
     np.subtract(starts[1:], starts[:-1], out=counts[:-1])
     counts[-1] = size - starts[-1]
