@@ -139,29 +139,44 @@ def _quantiles(V, n_quantiles):
     return q.transpose(0, 2, 1)
 
 
-def _resample_linear(motions, n_points):
-    """Validated motions linearly re-sampled to ``n_points`` frames, in one pass.
+class _LinearResampling:
+    """Validated motions linearly re-sampled to any length, in one pass each.
 
-    The values of ``LowPassResampler(n_points, cutoff=None,
-    method="linear").transform`` bit for bit (the same grid from
-    :func:`numpy.linspace`, the same products and sum), computed for all the
+    ``resample(n_points)`` gives the values of ``LowPassResampler(n_points,
+    cutoff=None, method="linear").transform`` bit for bit (the same grid
+    from :func:`numpy.linspace`, the same products and sum) for all the
     motions of a batch at once rather than one motion at a time: the motions
-    are one ``(frames, channels)`` table and every re-sampled frame is a pair
-    of its rows.
+    are one ``(frames, channels)`` table, built once for every length, and
+    every re-sampled frame is a pair of its rows.
     """
-    if isinstance(motions, np.ndarray):
-        n, T, m = motions.shape
-        table = motions.reshape(n * T, m)
-        frames = np.full(n, T, dtype=np.intp)
-    else:
-        table = np.concatenate(motions)
-        frames = np.array([len(x) for x in motions], dtype=np.intp)
-    first = np.cumsum(frames) - frames
-    grid = np.linspace(0.0, frames - 1.0, n_points, axis=1)  # (n, n_points)
-    left = np.minimum(np.floor(grid).astype(np.intp), (frames - 2)[:, None])
-    frac = (grid - left)[:, :, np.newaxis]
-    left += first[:, None]
-    return table[left] * (1.0 - frac) + table[left + 1] * frac
+
+    def __init__(self, motions):
+        if isinstance(motions, np.ndarray):
+            n, T, m = motions.shape
+            self.table = motions.reshape(n * T, m)
+            self.frames = np.full(n, T, dtype=np.intp)
+        else:
+            self.table = np.concatenate(motions)
+            self.frames = np.array([len(x) for x in motions], dtype=np.intp)
+        self.first = np.cumsum(self.frames) - self.frames
+
+    def resample(self, n_points):
+        frames = self.frames
+        grid = np.linspace(0.0, frames - 1.0, n_points, axis=1)  # (n, n_points)
+        left = np.minimum(np.floor(grid).astype(np.intp), (frames - 2)[:, None])
+        frac = (grid - left)[:, :, np.newaxis]
+        left += self.first[:, None]
+        out = np.take(self.table, left, axis=0)
+        out *= 1.0 - frac
+        right = np.take(self.table, left + 1, axis=0)
+        right *= frac
+        out += right
+        return out
+
+
+def _resample_linear(motions, n_points):
+    """:class:`_LinearResampling` of motions to one length."""
+    return _LinearResampling(motions).resample(n_points)
 
 
 def _velocity(Z):
@@ -242,8 +257,8 @@ def _rank_autocorrelation(S, lags):
         norm = np.einsum("rt,rt->r", c, c)
         safe = np.where(norm > 0, norm, 1.0)
         block = out[part].reshape(-1, len(lags))
-        for j, d in enumerate(lags):
-            cov = np.einsum("rt,rt->r", c[:, :-d], c[:, d:])
+        for j, d in enumerate(lags):  # one dot product per row (matmul's loop)
+            cov = np.matmul(c[:, np.newaxis, :-d], c[:, d:, np.newaxis])[:, 0, 0]
             block[:, j] = np.where(norm > 0, cov / safe, 0.0)
     return out.transpose(0, 2, 1).reshape(n, -1)
 
@@ -289,7 +304,8 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
             motions = low_pass(motions, cutoff=self.cutoff)
         # The re-samplings of resampler_ and serial_resampler_, batched; 64
         # frames may be fewer than the channels.
-        Z = mark_time_major(_resample_linear(motions, self.resampler_.n_points))
+        resampling = _LinearResampling(motions)
+        Z = mark_time_major(resampling.resample(self.resampler_.n_points))
         velocity = None
         for view in self.views:
             if view in ("quantiles", "segments") and velocity is None:
@@ -299,7 +315,7 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
             elif view == "lagged":
                 blocks.append(self.lagged_.transform(Z))
             elif view == "autocorrelation":
-                S = _resample_linear(motions, self.serial_resampler_.n_points)
+                S = resampling.resample(self.serial_resampler_.n_points)
                 blocks.append(_rank_autocorrelation(S, self.serial_lags_))
             elif view == "quantiles":
                 q = _quantiles(velocity, N_QUANTILES)
