@@ -418,10 +418,13 @@ def test_serial_lags_are_octaves_up_to_half():
 
 
 @pytest.mark.filterwarnings("ignore::skcopula.exceptions.ChannelMajorWarning")
-def test_recognizer_resample_linear_equals_lowpassresampler():
+@pytest.mark.parametrize("table_bytes", [1, 8 * 4 * 700, 4 * 2**20])
+def test_recognizer_resample_linear_equals_lowpassresampler(table_bytes, monkeypatch):
     """The views' batched re-sampling is LowPassResampler's, bit for bit."""
-    from skcopula import LowPassResampler
+    from skcopula import LowPassResampler, recognizer
     from skcopula.recognizer import _resample_linear
+
+    monkeypatch.setattr(recognizer, "_TABLE_BYTES", table_bytes)
 
     rng = np.random.default_rng(0)
     lengths = [2, 3, 5, 63, 64, 65, 100, 255, 256, 257, 401, 999]

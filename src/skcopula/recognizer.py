@@ -139,36 +139,67 @@ def _quantiles(V, n_quantiles):
     return q.transpose(0, 2, 1)
 
 
+#: Most bytes of a table of motions of different lengths that
+#: :class:`_LinearResampling` copies at once (a longer motion is its own
+#: table, not copied).
+_TABLE_BYTES = 4 * 2**20
+
+
 class _LinearResampling:
     """Validated motions linearly re-sampled to any length, in one pass each.
 
     ``resample(n_points)`` gives the values of ``LowPassResampler(n_points,
     cutoff=None, method="linear").transform`` bit for bit (the same grid
-    from :func:`numpy.linspace`, the same products and sum) for all the
-    motions of a batch at once rather than one motion at a time: the motions
-    are one ``(frames, channels)`` table, built once for every length, and
-    every re-sampled frame is a pair of its rows.
+    from :func:`numpy.linspace`, the same products and sum) for many motions
+    at once rather than one motion at a time: the motions are stacked in
+    ``(frames, channels)`` tables (an equal-length batch is one table
+    without a copy, motions of different lengths are copied into tables of
+    at most ``_TABLE_BYTES``, built once for every length) and every
+    re-sampled frame is a pair of rows of its table.
     """
 
     def __init__(self, motions):
+        self.n_motions = len(motions)
         if isinstance(motions, np.ndarray):
             n, T, m = motions.shape
-            self.table = motions.reshape(n * T, m)
-            self.frames = np.full(n, T, dtype=np.intp)
-        else:
-            self.table = np.concatenate(motions)
-            self.frames = np.array([len(x) for x in motions], dtype=np.intp)
-        self.first = np.cumsum(self.frames) - self.frames
+            frames = np.full(n, T, dtype=np.intp)
+            self.tables = [(slice(0, n), motions.reshape(n * T, m), frames)]
+            return
+        frames = np.array([len(x) for x in motions], dtype=np.intp)
+        row_bytes = 8 * motions[0].shape[1]
+        self.tables = []
+        start = 0
+        budget = _TABLE_BYTES // row_bytes  # frames per table
+        while start < len(motions):
+            stop, size = start + 1, frames[start]
+            while stop < len(motions) and size + frames[stop] <= budget:
+                size += frames[stop]
+                stop += 1
+            if stop == start + 1:
+                table = motions[start]
+            else:
+                table = np.concatenate(motions[start:stop])
+            self.tables.append((slice(start, stop), table, frames[start:stop]))
+            start = stop
 
     def resample(self, n_points):
-        frames = self.frames
+        if len(self.tables) == 1:
+            return self._resample(*self.tables[0][1:], n_points)
+        m = self.tables[0][1].shape[1]
+        out = np.empty((self.n_motions, n_points, m))
+        for part, table, frames in self.tables:
+            out[part] = self._resample(table, frames, n_points)
+        return out
+
+    @staticmethod
+    def _resample(table, frames, n_points):
         grid = np.linspace(0.0, frames - 1.0, n_points, axis=1)  # (n, n_points)
         left = np.minimum(np.floor(grid).astype(np.intp), (frames - 2)[:, None])
         frac = (grid - left)[:, :, np.newaxis]
-        left += self.first[:, None]
-        out = np.take(self.table, left, axis=0)
+        left += (np.cumsum(frames) - frames)[:, None]
+        out = np.take(table, left, axis=0)
         out *= 1.0 - frac
-        right = np.take(self.table, left + 1, axis=0)
+        right = np.take(table, left + 1, axis=0)
         right *= frac
         out += right
         return out
