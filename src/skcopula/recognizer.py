@@ -66,7 +66,7 @@ from ._sequences import (
     motion_slices,
     validate_motions,
 )
-from .dependence import _centred_midranks_rows, _chunks
+from .dependence import _centred_midranks_rows, _chunks, _normalised_gram
 from .features import DependenceFeatures
 from .marginals import quantile_levels
 from .preprocessing import LowPassResampler, low_pass
@@ -268,6 +268,43 @@ def _velocity_rows(S):
     return rows
 
 
+def _serial_ranks(S, lags, spearman=False):
+    """Serial rank correlations of positions and velocities, from one ranking.
+
+    ``S`` are re-sampled motions ``(n, T, m)``; the channels are their
+    positions and velocities (:func:`_velocity`) over the last ``T - 1``
+    frames, ranked once per channel a cache-sized chunk of motions at a
+    time. Returns the features of :func:`_rank_autocorrelation` and, with
+    ``spearman``, the Spearman matrices ``(n, 2 m + 1, 2 m + 1)`` of the
+    channels and time (the frame index, last) that
+    ``DependenceFeatures(time_channel=True, velocity=True)`` computes from the
+    same ranks (None otherwise). Every sum is of products of half-integers,
+    exact in any order, so either equals its own computation bit for bit.
+    """
+    n, T, m = S.shape
+    frames = T - 1
+    out = np.empty((n, 2 * m, len(lags)))
+    gram = np.empty((n, 2 * m + 1, 2 * m + 1)) if spearman else None
+    time = np.arange(frames) - (frames - 1) / 2  # the time channel's ranks
+    for part in _chunks(n, 8 * 2 * m * frames):
+        c = _centred_midranks_rows(_velocity_rows(S[part]).reshape(-1, frames))
+        norm = np.einsum("rt,rt->r", c, c)
+        safe = np.where(norm > 0, norm, 1.0)
+        block = out[part].reshape(-1, len(lags))
+        for j, d in enumerate(lags):  # one dot product per row (matmul's loop)
+            cov = np.matmul(c[:, np.newaxis, :-d], c[:, d:, np.newaxis])[:, 0, 0]
+            block[:, j] = np.where(norm > 0, cov / safe, 0.0)
+        if spearman:
+            c = c.reshape(-1, 2 * m, frames)
+            g = gram[part]
+            g[:, : 2 * m, : 2 * m] = np.matmul(c, c.transpose(0, 2, 1))
+            g[:, : 2 * m, -1] = g[:, -1, : 2 * m] = c @ time
+            g[:, -1, -1] = time @ time
+    if spearman:
+        gram = _normalised_gram(gram, np.einsum("nii->ni", gram))
+    return out.transpose(0, 2, 1).reshape(n, -1), gram
+
+
 def _rank_autocorrelation(S, lags):
     """Serial rank correlation of every channel and velocity at every lag.
 
@@ -277,21 +314,9 @@ def _rank_autocorrelation(S, lags):
     motion, ``r_d = sum_t c[t] c[t + d] / sum_t c[t]^2`` (the classic rank
     autocorrelation coefficient: one ranking per channel serves every lag,
     in frames); a constant channel has 0. Columns lag by lag, channels
-    within. The motions are ranked and multiplied a cache-sized chunk at a
-    time; the sums are of products of half-integers, exact in any order.
+    within (see :func:`_serial_ranks`).
     """
-    n, T, m = S.shape
-    frames = T - 1
-    out = np.empty((n, 2 * m, len(lags)))
-    for part in _chunks(n, 8 * 2 * m * frames):
-        c = _centred_midranks_rows(_velocity_rows(S[part]).reshape(-1, frames))
-        norm = np.einsum("rt,rt->r", c, c)
-        safe = np.where(norm > 0, norm, 1.0)
-        block = out[part].reshape(-1, len(lags))
-        for j, d in enumerate(lags):  # one dot product per row (matmul's loop)
-            cov = np.matmul(c[:, np.newaxis, :-d], c[:, d:, np.newaxis])[:, 0, 0]
-            block[:, j] = np.where(norm > 0, cov / safe, 0.0)
-    return out.transpose(0, 2, 1).reshape(n, -1)
+    return _serial_ranks(S, lags)[0]
 
 
 def _segment_quantiles(V):
@@ -337,14 +362,27 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         # frames may be fewer than the channels.
         resampling = _LinearResampling(motions)
         Z = mark_time_major(resampling.resample(self.resampler_.n_points))
-        velocity = None
+        velocity = serial = None
+        # At the same length the dependence view ranks the channels the
+        # serial view ranks: one ranking serves both.
+        shared = self.serial_points_ == self.n_points and {
+            "dependence",
+            "autocorrelation",
+        } <= set(self.views)
         for view in self.views:
             if view in ("quantiles", "segments") and velocity is None:
                 velocity = _velocity(Z)
-            if view == "dependence":
+            if view in ("dependence", "autocorrelation") and shared and not serial:
+                serial = _serial_ranks(Z, self.serial_lags_, spearman=True)
+            if view == "dependence" and shared:
+                iu = np.triu_indices(serial[1].shape[1], k=1)
+                blocks.append(serial[1][:, iu[0], iu[1]])
+            elif view == "dependence":
                 blocks.append(self.dependence_.transform(Z))
             elif view == "lagged":
                 blocks.append(self.lagged_.transform(Z))
+            elif view == "autocorrelation" and shared:
+                blocks.append(serial[0])
             elif view == "autocorrelation":
                 S = resampling.resample(self.serial_resampler_.n_points)
                 blocks.append(_rank_autocorrelation(S, self.serial_lags_))
