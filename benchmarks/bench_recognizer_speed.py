@@ -1,31 +1,30 @@
 """Speed of CopulaRecognizer's fit and predict against an earlier commit.
 
-The code of a baseline commit (``--baseline``, by default the last commit
+The package of a baseline commit (``--baseline``; by default the last commit
 before the views were made faster) is extracted from git into a temporary
 folder and imported beside the working tree's package, so that both run in
-one process, in turn, on the same data and the same load of the machine.
+one process, in turn, on the same data under the same load of the machine.
 For each dataset of the development panel (``benchmarks/_peer_data.py``;
-absent sets are skipped) the recogniser is fitted on the first fold of the
-paper's protocol (one tenth of every class, :class:`~skcopula.
-InvertedStratifiedKFold`) and predicts the other nine tenths; the table gives
-the best of ``--repeats`` seconds (process CPU time, which the other jobs of
-a shared machine move less than the wall clock) of every step for the
-baseline and the working tree and their ratio (baseline / new, above 1 is
-faster):
+an absent set is skipped) the recogniser is fitted on the first fold of the
+paper's protocol (one tenth of every class,
+:class:`~skcopula.model_selection.InvertedStratifiedKFold`) and predicts the
+other nine tenths. The table gives, for the baseline and the working tree,
+the least process CPU seconds over ``--repeats`` runs (the other jobs of a
+shared machine move CPU time less than the wall clock) and their ratio
+(baseline / new; above 1 is faster) of:
 
-* ``fit`` and ``predict`` of :class:`~skcopula.recognizer.CopulaRecognizer`;
-* ``views``: the feature table of the predicted motions (the fitted
-  pipeline's ``"views"`` step);
-* ``midranks``: the centred mid-ranks of the motions' positions and
-  velocities at the "autocorrelation" view's resolution
-  (``dependence._centred_midranks``).
+* ``fit``: :meth:`~skcopula.recognizer.CopulaRecognizer.fit` on the tenth;
+* ``predict``: ``predict`` and ``decision_function`` of the other motions;
+* ``views``: their feature table (the fitted pipeline's ``"views"`` step);
+* ``midranks``: the centred mid-ranks of their positions and velocities at
+  the "autocorrelation" view's length (``dependence._centred_midranks``).
 
-The last column says whether the two codes gave the same feature table,
-decisions and predictions bit for bit. Every BLAS call runs on one thread.
-Run::
+The last column says whether both gave the same coefficients, decisions,
+predictions, feature table and mid-ranks, bit for bit. BLAS runs on one
+thread. Run from the repository (it needs its git history)::
 
-    python benchmarks/bench_recognizer_speed.py [--datasets vmg30,natops]
-                                               [--baseline REF] [--repeats 5]
+    PYTHONPATH=src python benchmarks/bench_recognizer_speed.py
+        [--datasets vmg30,natops,epilepsy,uwave] [--baseline REF] [--repeats 5]
 """
 
 import argparse
