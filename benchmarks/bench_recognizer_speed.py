@@ -14,6 +14,7 @@ shared machine move CPU time less than the wall clock) and their ratio
 (baseline / new; above 1 is faster) of:
 
 * ``fit``: :meth:`~skcopula.recognizer.CopulaRecognizer.fit` on the tenth;
+* ``fit all``: ``fit`` on every motion of the set;
 * ``predict``: ``predict`` and ``decision_function`` of the other motions;
 * ``views``: their feature table (the fitted pipeline's ``"views"`` step);
 * ``midranks``: the centred mid-ranks of their positions and velocities at
@@ -95,7 +96,7 @@ def serial_input(preprocessing, model, motions):
     return np.concatenate([S[:, 1:], np.diff(S, axis=1)], axis=2)
 
 
-def steps(package, X_train, y_train, X_test):
+def steps(package, X, y, X_train, y_train, X_test):
     """The timed steps of one package, as ``{name: callable}``."""
 
     def module(name):
@@ -107,6 +108,7 @@ def steps(package, X_train, y_train, X_test):
     V = serial_input(module("preprocessing"), model, motions)
     return {
         "fit": lambda: recognizer.CopulaRecognizer().fit(X_train, y_train),
+        "fit all": lambda: recognizer.CopulaRecognizer().fit(X, y),
         "predict": lambda: (model.predict(X_test), model.decision_function(X_test)),
         "views": lambda: model.pipeline_["views"].transform(motions),
         "midranks": lambda: dependence._centred_midranks(V),
@@ -123,26 +125,26 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as folder:
         baseline = import_baseline(args.baseline, folder)
         packages = {"baseline": baseline, "new": skcopula}
-        names = ("fit", "predict", "views", "midranks")
+        names = ("fit", "fit all", "predict", "views", "midranks")
         print(
             f"baseline {args.baseline} vs the working tree; CPU seconds, best of "
             f"{args.repeats}; ratio = baseline / new"
         )
-        header = f"{'dataset':<10} {'motions':>9}"
+        header = f"{'dataset':<12} {'train/test':>10}"
         for name in names:
             header += f" | {name + ' old':>12} {'new':>7} {'ratio':>5}"
         print(header + " | identical")
         for dataset in args.datasets.split(","):
             data = load(dataset)
             if data is None:
-                print(f"{dataset:<10} (absent)")
+                print(f"{dataset:<12} (absent)")
                 continue
             X, y = data[0], data[1]
             train, test = next(InvertedStratifiedKFold(10).split(X, y))
             X_train, y_train = [X[i] for i in train], y[train]
             X_test = [X[i] for i in test]
             timed = {
-                key: steps(pkg, X_train, y_train, X_test)
+                key: steps(pkg, X, y, X_train, y_train, X_test)
                 for key, pkg in packages.items()
             }
             times = {key: dict.fromkeys(names, np.inf) for key in packages}
@@ -155,12 +157,13 @@ def main(argv=None):
             old, new = results["baseline"], results["new"]
             same = (
                 np.array_equal(old["fit"].coef_, new["fit"].coef_)
+                and np.array_equal(old["fit all"].coef_, new["fit all"].coef_)
                 and np.array_equal(old["predict"][0], new["predict"][0])
                 and np.array_equal(old["predict"][1], new["predict"][1])
                 and np.array_equal(old["views"], new["views"])
                 and np.array_equal(old["midranks"], new["midranks"])
             )
-            row = f"{dataset:<10} {len(train):>4}/{len(test):<4}"
+            row = f"{dataset:<12} {len(train):>5}/{len(test):<4}"
             for name in names:
                 old, new = times["baseline"][name], times["new"][name]
                 row += f" | {old:>12.4f} {new:>7.4f} {old / new:>5.2f}"
