@@ -489,23 +489,29 @@ def test_recognizer_views_equal_the_resamplers_and_views_one_by_one():
     assert np.array_equal(whole[:, columns], serial / views.scale_[columns])
 
 
+@pytest.mark.parametrize("lengths", [(30, 50), (200, 300)])
 @pytest.mark.parametrize("quantised", [False, True])
-def test_recognizer_shared_ranking_equals_dependence_features(quantised):
-    """At one length the serial ranks give DependenceFeatures' view, bit for bit."""
+def test_recognizer_dependence_view_equals_dependence_features(quantised, lengths):
+    """The views' own Spearman ranks give DependenceFeatures' view, bit for bit.
+
+    Short motions (serial view at n_points: one ranking for both views) and
+    long ones (the serial view at its own length).
+    """
     from skcopula.recognizer import _rank_autocorrelation
 
-    X, y = _data(lengths=(30, 50))
+    X, y = _data(lengths=lengths)
     if quantised:  # glove-like ties and a still joint
         X = [np.round(4 * x) for x in X]
         X[1][:, 2] = 3.0
     model = CopulaRecognizer(views=("dependence", "autocorrelation")).fit(X, y)
     views = model.pipeline_["views"]
-    assert views.serial_points_ == views.n_points  # the shared ranking
+    assert (views.serial_points_ == views.n_points) == (lengths[1] < 64)
     F = views.transform(X) * views.scale_
     Z = views.resampler_.transform(X)
     dependence, serial = views.view_slices_
     assert np.array_equal(F[:, dependence], views.dependence_.transform(Z))
-    expected = _rank_autocorrelation(Z, views.serial_lags_)
+    S = views.serial_resampler_.transform(X)
+    expected = _rank_autocorrelation(S, views.serial_lags_)
     assert np.array_equal(F[:, serial], expected)
     alone = CopulaRecognizer(views=("dependence",)).fit(X, y)
     assert np.array_equal(alone.pipeline_["views"].transform(X), F[:, dependence])

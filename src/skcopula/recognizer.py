@@ -288,9 +288,10 @@ def _serial_ranks(S, lags, spearman=False):
     time = np.arange(frames) - (frames - 1) / 2  # the time channel's ranks
     for part in _chunks(n, 8 * 2 * m * frames):
         c = _centred_midranks_rows(_velocity_rows(S[part]).reshape(-1, frames))
-        norm = np.einsum("rt,rt->r", c, c)
-        safe = np.where(norm > 0, norm, 1.0)
-        block = out[part].reshape(-1, len(lags))
+        if lags:
+            norm = np.einsum("rt,rt->r", c, c)
+            safe = np.where(norm > 0, norm, 1.0)
+            block = out[part].reshape(-1, len(lags))
         for j, d in enumerate(lags):  # one dot product per row (matmul's loop)
             cov = np.matmul(c[:, np.newaxis, :-d], c[:, d:, np.newaxis])[:, 0, 0]
             block[:, j] = np.where(norm > 0, cov / safe, 0.0)
@@ -363,22 +364,22 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         resampling = _LinearResampling(motions)
         Z = mark_time_major(resampling.resample(self.resampler_.n_points))
         velocity = serial = None
-        # At the same length the dependence view ranks the channels the
-        # serial view ranks: one ranking serves both.
-        shared = self.serial_points_ == self.n_points and {
-            "dependence",
-            "autocorrelation",
-        } <= set(self.views)
+        # The dependence view (dependence_'s values) from the ranks of the
+        # positions and velocities, which at the same length are the ones
+        # the serial view ranks: then one ranking serves both.
+        spearman = "dependence" in self.views
+        shared = spearman and "autocorrelation" in self.views
+        shared = shared and self.serial_points_ == self.n_points
+        lags = self.serial_lags_ if shared else ()
         for view in self.views:
             if view in ("quantiles", "segments") and velocity is None:
                 velocity = _velocity(Z)
-            if view in ("dependence", "autocorrelation") and shared and not serial:
-                serial = _serial_ranks(Z, self.serial_lags_, spearman=True)
-            if view == "dependence" and shared:
+            ranked = view == "dependence" or (view == "autocorrelation" and shared)
+            if ranked and serial is None:
+                serial = _serial_ranks(Z, lags, spearman=spearman)
+            if view == "dependence":
                 iu = np.triu_indices(serial[1].shape[1], k=1)
                 blocks.append(serial[1][:, iu[0], iu[1]])
-            elif view == "dependence":
-                blocks.append(self.dependence_.transform(Z))
             elif view == "lagged":
                 blocks.append(self.lagged_.transform(Z))
             elif view == "autocorrelation" and shared:
