@@ -289,12 +289,12 @@ def _serial_ranks(S, lags, spearman=False):
     for part in _chunks(n, 8 * 2 * m * frames):
         c = _centred_midranks_rows(_velocity_rows(S[part]).reshape(-1, frames))
         if lags:
-            norm = np.einsum("rt,rt->r", c, c)
-            safe = np.where(norm > 0, norm, 1.0)
             block = out[part].reshape(-1, len(lags))
-        for j, d in enumerate(lags):  # one dot product per row (matmul's loop)
-            cov = np.matmul(c[:, np.newaxis, :-d], c[:, d:, np.newaxis])[:, 0, 0]
-            block[:, j] = np.where(norm > 0, cov / safe, 0.0)
+            for j, d in enumerate(lags):  # a dot product per row (matmul's loop)
+                block[:, j] = np.matmul(c[:, None, :-d], c[:, d:, None])[:, 0, 0]
+            norm = np.einsum("rt,rt->r", c, c)
+            block /= np.where(norm > 0, norm, 1.0)[:, None]
+            block[norm == 0] = 0.0  # a constant channel
         if spearman:
             c = c.reshape(-1, 2 * m, frames)
             g = gram[part]
