@@ -354,8 +354,8 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         self.n_points = n_points
         self.cutoff = cutoff
 
-    def _raw(self, motions):
-        """Unscaled features of a batch of motions, view by view."""
+    def _raw(self, motions, out):
+        """Unscaled features of a batch of motions, view by view, into ``out``."""
         blocks = []
         if self.cutoff is not None:  # one filter for both re-samplings
             motions = low_pass(motions, cutoff=self.cutoff)
@@ -395,7 +395,8 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
             else:
                 q = _quantiles(_increments(Z), N_QUANTILES)
                 blocks.append(q.reshape(len(Z), -1))
-        return np.concatenate(blocks, axis=1)
+        for block, columns in zip(blocks, self.view_slices_, strict=True):
+            out[:, columns] = block
 
     def _names(self, channels):
         names = []
@@ -467,7 +468,7 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         motions, _ = check_motions(motions)
         out = np.empty((len(motions), self.n_features_out_))
         for batch in self._batches(len(motions)):
-            out[batch] = self._raw(motions[batch])
+            self._raw(motions[batch], out[batch])
         return out
 
     def _resampler(self, n_points):
