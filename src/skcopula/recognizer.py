@@ -60,12 +60,13 @@ from sklearn.utils.validation import check_is_fitted
 
 from ._persistence import VersionedPickleMixin
 from ._sequences import (
+    check_motions,
     check_sequence_labels,
     mark_time_major,
     motion_slices,
     validate_motions,
 )
-from .dependence import _centred_midranks
+from .dependence import _centred_midranks_rows, _chunks, _normalised_gram
 from .features import DependenceFeatures
 from .marginals import quantile_levels
 from .preprocessing import LowPassResampler, low_pass
@@ -138,6 +139,77 @@ def _quantiles(V, n_quantiles):
     return q.transpose(0, 2, 1)
 
 
+#: Most bytes of a table of motions of different lengths that
+#: :class:`_LinearResampling` copies at once (a longer motion is its own
+#: table, not copied).
+_TABLE_BYTES = 4 * 2**20
+
+
+class _LinearResampling:
+    """Validated motions linearly re-sampled to any length, in one pass each.
+
+    ``resample(n_points)`` gives the values of ``LowPassResampler(n_points,
+    cutoff=None, method="linear").transform`` bit for bit (the same grid
+    from :func:`numpy.linspace`, the same products and sum) for many motions
+    at once rather than one motion at a time: the motions are stacked in
+    ``(frames, channels)`` tables (an equal-length batch is one table
+    without a copy, motions of different lengths are copied into tables of
+    at most ``_TABLE_BYTES``, built once for every length) and every
+    re-sampled frame is a pair of rows of its table.
+    """
+
+    def __init__(self, motions):
+        self.n_motions = len(motions)
+        if isinstance(motions, np.ndarray):
+            n, T, m = motions.shape
+            frames = np.full(n, T, dtype=np.intp)
+            self.tables = [(slice(0, n), motions.reshape(n * T, m), frames)]
+            return
+        frames = np.array([len(x) for x in motions], dtype=np.intp)
+        row_bytes = 8 * motions[0].shape[1]
+        self.tables = []
+        start = 0
+        budget = _TABLE_BYTES // row_bytes  # frames per table
+        while start < len(motions):
+            stop, size = start + 1, frames[start]
+            while stop < len(motions) and size + frames[stop] <= budget:
+                size += frames[stop]
+                stop += 1
+            if stop == start + 1:
+                table = motions[start]
+            else:
+                table = np.concatenate(motions[start:stop])
+            self.tables.append((slice(start, stop), table, frames[start:stop]))
+            start = stop
+
+    def resample(self, n_points):
+        if len(self.tables) == 1:
+            return self._resample(*self.tables[0][1:], n_points)
+        m = self.tables[0][1].shape[1]
+        out = np.empty((self.n_motions, n_points, m))
+        for part, table, frames in self.tables:
+            out[part] = self._resample(table, frames, n_points)
+        return out
+
+    @staticmethod
+    def _resample(table, frames, n_points):
+        grid = np.linspace(0.0, frames - 1.0, n_points, axis=1)  # (n, n_points)
+        left = np.minimum(np.floor(grid).astype(np.intp), (frames - 2)[:, None])
+        frac = (grid - left)[:, :, np.newaxis]
+        left += (np.cumsum(frames) - frames)[:, None]
+        out = np.take(table, left, axis=0)
+        out *= 1.0 - frac
+        right = np.take(table, left + 1, axis=0)
+        right *= frac
+        out += right
+        return out
+
+
+def _resample_linear(motions, n_points):
+    """:class:`_LinearResampling` of motions to one length."""
+    return _LinearResampling(motions).resample(n_points)
+
+
 def _velocity(Z):
     """Positions and first differences, ``(n, T - 1, 2 m)``."""
     return np.concatenate([Z[:, 1:], np.diff(Z, axis=1)], axis=2)
@@ -181,22 +253,71 @@ def _serial_points(lengths, n_points):
     return int(np.clip(median, n_points, max(n_points, SERIAL_MAX_POINTS)))
 
 
-def _rank_autocorrelation(V, lags):
-    """Serial rank correlation of every channel at every lag (in frames).
+def _velocity_rows(S):
+    """Channel-major positions and first differences, ``(n, 2 m, T - 1)``.
 
-    With ``c`` the centred mid-ranks of a channel over the whole motion,
-    ``r_d = sum_t c[t] c[t + d] / sum_t c[t]^2`` (the classic rank
-    autocorrelation coefficient: one ranking per channel serves every lag);
-    a constant channel has 0.
+    The rows :func:`_velocity` would give after a transpose, built in one
+    pass: ``S[:, 1:]`` and ``S[:, 1:] - S[:, :-1]`` (the subtraction of
+    :func:`numpy.diff`, so the same values bit for bit).
     """
-    c = _centred_midranks(V)  # (n, channels, frames)
-    norm = np.einsum("nct,nct->nc", c, c)
-    safe = np.where(norm > 0, norm, 1.0)
-    out = []
-    for d in lags:
-        cov = np.einsum("nct,nct->nc", c[:, :, :-d], c[:, :, d:])
-        out.append(np.where(norm > 0, cov / safe, 0.0))
-    return np.concatenate(out, axis=1)
+    St = S.transpose(0, 2, 1)
+    n, m, T = St.shape
+    rows = np.empty((n, 2 * m, T - 1))
+    rows[:, :m] = St[:, :, 1:]
+    np.subtract(St[:, :, 1:], St[:, :, :-1], out=rows[:, m:])
+    return rows
+
+
+def _serial_ranks(S, lags, spearman=False):
+    """Serial rank correlations of positions and velocities, from one ranking.
+
+    ``S`` are re-sampled motions ``(n, T, m)``; the channels are their
+    positions and velocities (:func:`_velocity`) over the last ``T - 1``
+    frames, ranked once per channel a cache-sized chunk of motions at a
+    time. Returns the features of :func:`_rank_autocorrelation` and, with
+    ``spearman``, the Spearman matrices ``(n, 2 m + 1, 2 m + 1)`` of the
+    channels and time (the frame index, last) that
+    ``DependenceFeatures(time_channel=True, velocity=True)`` computes from the
+    same ranks (None otherwise). Every sum is of products of half-integers,
+    exact in any order, so either equals its own computation bit for bit.
+    """
+    n, T, m = S.shape
+    frames = T - 1
+    out = np.empty((n, 2 * m, len(lags)))
+    gram = np.empty((n, 2 * m + 1, 2 * m + 1)) if spearman else None
+    time = np.arange(frames) - (frames - 1) / 2  # the time channel's ranks
+    for part in _chunks(n, 8 * 2 * m * frames):
+        c = _centred_midranks_rows(_velocity_rows(S[part]).reshape(-1, frames))
+        if lags:
+            block = out[part].reshape(-1, len(lags))
+            for j, d in enumerate(lags):  # a dot product per row (matmul's loop)
+                block[:, j] = np.matmul(c[:, None, :-d], c[:, d:, None])[:, 0, 0]
+            norm = np.einsum("rt,rt->r", c, c)
+            block /= np.where(norm > 0, norm, 1.0)[:, None]
+            block[norm == 0] = 0.0  # a constant channel
+        if spearman:
+            c = c.reshape(-1, 2 * m, frames)
+            g = gram[part]
+            g[:, : 2 * m, : 2 * m] = np.matmul(c, c.transpose(0, 2, 1))
+            g[:, : 2 * m, -1] = g[:, -1, : 2 * m] = c @ time
+            g[:, -1, -1] = time @ time
+    if spearman:
+        gram = _normalised_gram(gram, np.einsum("nii->ni", gram))
+    return out.transpose(0, 2, 1).reshape(n, -1), gram
+
+
+def _rank_autocorrelation(S, lags):
+    """Serial rank correlation of every channel and velocity at every lag.
+
+    ``S`` are re-sampled motions ``(n, T, m)``; the channels are their
+    positions and velocities (:func:`_velocity`) over the last ``T - 1``
+    frames. With ``c`` the centred mid-ranks of a channel over the whole
+    motion, ``r_d = sum_t c[t] c[t + d] / sum_t c[t]^2`` (the classic rank
+    autocorrelation coefficient: one ranking per channel serves every lag,
+    in frames); a constant channel has 0. Columns lag by lag, channels
+    within (see :func:`_serial_ranks`).
+    """
+    return _serial_ranks(S, lags)[0]
 
 
 def _segment_quantiles(V):
@@ -233,30 +354,49 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         self.n_points = n_points
         self.cutoff = cutoff
 
-    def _raw(self, motions):
-        """Unscaled features of a batch of motions, view by view."""
+    def _raw(self, motions, out):
+        """Unscaled features of a batch of motions, view by view, into ``out``."""
         blocks = []
         if self.cutoff is not None:  # one filter for both re-samplings
             motions = low_pass(motions, cutoff=self.cutoff)
-        # re-sampled motions: 64 frames may be fewer than the channels
-        Z = mark_time_major(self.resampler_.transform(motions))
+        # The re-samplings of resampler_ and serial_resampler_, batched; 64
+        # frames may be fewer than the channels.
+        resampling = _LinearResampling(motions)
+        Z = mark_time_major(resampling.resample(self.resampler_.n_points))
+        velocity = serial = None
+        # The dependence view (dependence_'s values) from the ranks of the
+        # positions and velocities, which at the same length are the ones
+        # the serial view ranks: then one ranking serves both.
+        spearman = "dependence" in self.views
+        shared = spearman and "autocorrelation" in self.views
+        shared = shared and self.serial_points_ == self.n_points
+        lags = self.serial_lags_ if shared else ()
         for view in self.views:
+            if view in ("quantiles", "segments") and velocity is None:
+                velocity = _velocity(Z)
+            ranked = view == "dependence" or (view == "autocorrelation" and shared)
+            if ranked and serial is None:
+                serial = _serial_ranks(Z, lags, spearman=spearman)
             if view == "dependence":
-                blocks.append(self.dependence_.transform(Z))
+                iu = np.triu_indices(serial[1].shape[1], k=1)
+                blocks.append(serial[1][:, iu[0], iu[1]])
             elif view == "lagged":
                 blocks.append(self.lagged_.transform(Z))
+            elif view == "autocorrelation" and shared:
+                blocks.append(serial[0])
             elif view == "autocorrelation":
-                S = self.serial_resampler_.transform(motions)
-                blocks.append(_rank_autocorrelation(_velocity(S), self.serial_lags_))
+                S = resampling.resample(self.serial_resampler_.n_points)
+                blocks.append(_rank_autocorrelation(S, self.serial_lags_))
             elif view == "quantiles":
-                q = _quantiles(_velocity(Z), N_QUANTILES)
+                q = _quantiles(velocity, N_QUANTILES)
                 blocks.append(q.reshape(len(Z), -1))
             elif view == "segments":
-                blocks.append(_segment_quantiles(_velocity(Z)))
+                blocks.append(_segment_quantiles(velocity))
             else:
                 q = _quantiles(_increments(Z), N_QUANTILES)
                 blocks.append(q.reshape(len(Z), -1))
-        return np.concatenate(blocks, axis=1)
+        for block, columns in zip(blocks, self.view_slices_, strict=True):
+            out[:, columns] = block
 
     def _names(self, channels):
         names = []
@@ -325,9 +465,10 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         return _batches(n_motions, values)
 
     def _unscaled(self, motions):
+        motions, _ = check_motions(motions)
         out = np.empty((len(motions), self.n_features_out_))
         for batch in self._batches(len(motions)):
-            out[batch] = self._raw(motions[batch])
+            self._raw(motions[batch], out[batch])
         return out
 
     def _resampler(self, n_points):
