@@ -26,6 +26,16 @@ aeon does not import; its numba kernels are compiled on a tiny warm-up fit
 before the clock starts). Every fold runs every method in turn, so that the
 load of the machine falls on all of them alike.
 
+``--methods`` also takes any method of the registry
+(:func:`skcopula.experiments.registry.available_methods`) by name, built by
+``make_method(name, n_points=k, random_state=0)``: ``registry:NAME`` or
+plain ``NAME`` (the names above win), with ``@k`` for its number of
+re-sampled points (an int, or ``all`` for every frame). Without ``@k`` the
+paper's baselines (``TC``, ``GMM``, ``HMM``, ``HMM-paper``) take the paper's
+15 points and every other method 64 (``CopulaRecognizer``'s default). The
+row says it: ``EC-trend @64``, ``EC @all``. For example
+``--methods "EC (paper),registry:EC@64,EC-trend,EC-lagged-ridge@all,MiniRocket"``.
+
 The table gives per dataset and method the mean recognition rate and its
 standard deviation (``ddof=1``) over the folds and the total fit + predict
 seconds (every method on one thread: the script sets ``OMP_NUM_THREADS``,
@@ -146,6 +156,70 @@ METHODS = {
 }
 BASELINES = ("TC @15", "GMM @15", "HMM @15")
 
+#: Re-sampled points of a registry method named without ``@k``: the paper's 15
+#: for its baselines, ``CopulaRecognizer``'s 64 for every other method.
+REGISTRY_BASELINES = ("TC", "GMM", "HMM", "HMM-paper")
+REGISTRY_N_POINTS = 64
+
+
+def _registry_method(spec):
+    """``(label, factory)`` of a registry method ``[registry:]NAME[@k]``, or None."""
+    from skcopula.experiments import registry
+
+    name = spec.removeprefix("registry:").strip()
+    name, at, points = name.partition("@")
+    name = name.strip()
+    if name not in registry.available_methods():
+        return None
+    if not at:
+        n_points = (
+            BASELINE_N_POINTS if name in REGISTRY_BASELINES else REGISTRY_N_POINTS
+        )
+    elif points.strip() == "all":
+        n_points = None
+    elif points.strip().isdigit() and int(points) > 0:
+        n_points = int(points)
+    else:
+        raise ValueError(
+            f"method {spec!r}: the number of points after '@' must be a positive "
+            f"int or 'all'; got {points!r}."
+        )
+    label = f"{name} @{'all' if n_points is None else n_points}"
+
+    def factory():
+        return registry.make_method(name, n_points=n_points, random_state=0)
+
+    return label, factory
+
+
+def resolve_methods(specs):
+    """``{label: factory}`` of the methods named in ``specs``, in order.
+
+    A name of :data:`METHODS` is taken as it is (unless it starts with
+    ``registry:``); any other name must be a registry method.
+    """
+    from skcopula.experiments import registry
+
+    resolved, unknown = {}, []
+    for spec in specs:
+        if spec in METHODS and not spec.startswith("registry:"):
+            label, factory = spec, METHODS[spec]
+        else:
+            found = _registry_method(spec)
+            if found is None:
+                unknown.append(spec)
+                continue
+            label, factory = found
+        if label in resolved:
+            raise ValueError(f"method {spec!r} is named twice (as {label!r}).")
+        resolved[label] = factory
+    if unknown:
+        raise ValueError(
+            f"unknown methods {unknown}; known: {list(METHODS)} and the registry's "
+            f"{registry.available_methods()} (optionally registry:NAME@k)."
+        )
+    return resolved
+
 
 def _aeon_available():
     try:
@@ -170,14 +244,18 @@ def _splits(X, y, groups, n_folds):
     return [s for _, s in zip(range(n_folds), splits, strict=False)]
 
 
-def evaluate(methods, X, y, splits):
-    """Rates per fold and total fit + predict seconds of every method."""
+def evaluate(methods, X, y, splits, factories=None):
+    """Rates per fold and total fit + predict seconds of every method.
+
+    ``factories`` maps the names to factories (:data:`METHODS` by default).
+    """
+    factories = METHODS if factories is None else factories
     rates = {m: [] for m in methods}
     seconds = dict.fromkeys(methods, 0.0)
     for train, test in splits:
         X_train, X_test = [X[i] for i in train], [X[i] for i in test]
         for method in methods:
-            model = METHODS[method]()
+            model = factories[method]()
             start = time.perf_counter()
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
@@ -200,7 +278,10 @@ def main(argv=None):
         "--datasets", default=",".join((*PANEL, "synthetic", "synthetic-subjects"))
     )
     parser.add_argument(
-        "--methods", default=",".join(METHODS), help="comma-separated names"
+        "--methods",
+        default=",".join(METHODS),
+        help="comma-separated names: the script's, or [registry:]NAME[@k] of the "
+        "method registry",
     )
     parser.add_argument("--folds", type=int, default=None, help="10 (3 for --ablation)")
     parser.add_argument("--scale", action="store_true", help="memory and cost of fit")
@@ -216,10 +297,11 @@ def main(argv=None):
     if args.ablation:
         return main_ablation(args.folds or 3)
     args.folds = args.folds or 10
-    methods = [m.strip() for m in args.methods.split(",")]
-    unknown = [m for m in methods if m not in METHODS]
-    if unknown:
-        parser.error(f"unknown methods {unknown}; known: {list(METHODS)}")
+    try:
+        factories = resolve_methods([m.strip() for m in args.methods.split(",")])
+    except ValueError as error:
+        parser.error(str(error))
+    methods = list(factories)
     if "MiniRocket" in methods:
         if _aeon_available():
             _warm_up_minirocket()
@@ -243,7 +325,7 @@ def main(argv=None):
         X, y, groups = (*data, None)[:3]
         protocol = "loso" if groups is not None else "tenth"
         splits = _splits(X, y, groups, args.folds)
-        rates, seconds = evaluate(methods, X, y, splits)
+        rates, seconds = evaluate(methods, X, y, splits, factories)
         for method in methods:
             print(
                 f"| {name} | {protocol} | {method} | {_fmt_rate(rates[method])} | "
