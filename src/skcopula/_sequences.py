@@ -22,6 +22,7 @@ from sklearn.utils.validation import column_or_1d
 from .exceptions import ChannelMajorWarning
 
 __all__ = [
+    "channel_names",
     "check_motions",
     "check_sequence_labels",
     "mark_time_major",
@@ -506,6 +507,37 @@ def validate_motions(estimator, X, *, reset, **kwargs):
             f"{list(names)!r}, expected {list(fitted_names)!r}."
         )
     return motions
+
+
+def channel_names(estimator, n_channels):
+    """The channel names of a fitted estimator, or ``ch0, ch1, ...``.
+
+    The names are those :func:`validate_motions` kept in
+    ``feature_names_in_`` (motions given as DataFrames with string columns),
+    as ``str``; without them, ``ch0`` to ``ch{n_channels - 1}``.
+
+    Parameters
+    ----------
+    estimator : estimator
+        A fitted estimator.
+    n_channels : int
+        Number of channels, used when the estimator has no names.
+
+    Returns
+    -------
+    names : list of str
+
+    Examples
+    --------
+    >>> from sklearn.base import BaseEstimator
+    >>> from skcopula._sequences import channel_names
+    >>> channel_names(BaseEstimator(), 3)
+    ['ch0', 'ch1', 'ch2']
+    """
+    names = getattr(estimator, "feature_names_in_", None)
+    if names is None:
+        return [f"ch{i}" for i in range(n_channels)]
+    return [str(c) for c in names]
 
 
 def check_sequence_labels(y, n_motions, *, name="y"):

@@ -29,7 +29,7 @@ from ._segments import (
     pyramid_blocks,
     segment_bounds,
 )
-from ._sequences import motion_lengths, validate_motions
+from ._sequences import channel_names, motion_lengths, validate_motions
 from .dependence import check_measures, lag_frames
 from .marginals import quantile_levels
 from .matrices import _check_lengths
@@ -237,9 +237,7 @@ class DependenceFeatures(
         check_is_fitted(self)
         measures, pyramid, n_quantiles, lags, time_channel, velocity = self._settings_
         if input_features is None:
-            input_features = getattr(self, "feature_names_in_", None)
-        if input_features is None:
-            channels = [f"ch{i}" for i in range(self.n_features_in_)]
+            channels = channel_names(self, self.n_features_in_)
         else:
             channels = [str(c) for c in input_features]
             if len(channels) != self.n_features_in_:

@@ -14,7 +14,12 @@ from sklearn.utils.validation import check_is_fitted
 
 from ._compat import Interval, StrOptions
 from ._persistence import VersionedPickleMixin
-from ._sequences import check_motions, mark_time_major, validate_motions
+from ._sequences import (
+    channel_names,
+    check_motions,
+    mark_time_major,
+    validate_motions,
+)
 
 __all__ = ["LowPassResampler", "low_pass", "resample"]
 
@@ -379,15 +384,9 @@ class LowPassResampler(
         if self._output_container() == "pandas":
             import pandas as pd
 
-            names = self._channel_names(motions[0].shape[1] if len(motions) else 0)
+            names = channel_names(self, motions[0].shape[1] if len(motions) else 0)
             return [pd.DataFrame(m, columns=names) for m in motions]
         return motions
-
-    def _channel_names(self, n_channels):
-        names = getattr(self, "feature_names_in_", None)
-        if names is None:
-            return [f"ch{i}" for i in range(n_channels)]
-        return list(names)
 
     def get_feature_names_out(self, input_features=None):
         """Names of the output channels: the input channels' names.
@@ -410,7 +409,7 @@ class LowPassResampler(
         """
         check_is_fitted(self, "n_features_in_")
         if input_features is None:
-            return np.asarray(self._channel_names(self.n_features_in_), dtype=object)
+            return np.asarray(channel_names(self, self.n_features_in_), dtype=object)
         names = np.asarray(input_features, dtype=object)
         if names.shape != (self.n_features_in_,):
             raise ValueError(

@@ -60,6 +60,7 @@ from sklearn.utils.validation import check_is_fitted
 
 from ._persistence import VersionedPickleMixin
 from ._sequences import (
+    channel_names,
     check_motions,
     check_sequence_labels,
     mark_time_major,
@@ -488,7 +489,7 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         self.dependence_.fit(first)
         self.lagged_ = DependenceFeatures(lags=LAGS).fit(first)
         self._layout(m)
-        self.feature_names_out_ = self._names([f"ch{i}" for i in range(m)])
+        self.feature_names_out_ = self._names(channel_names(self, m))
         F = self._unscaled(motions)
         # One spread per channel and view for the quantile columns (so that a
         # channel in millimetres and one in degrees weigh the same); the rank
@@ -998,11 +999,9 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         )
         vote.fit(F, y_index)
         self.pipeline_ = Pipeline([("views", copula_views), ("vote", vote)])
-        channels = getattr(self, "feature_names_in_", None)
-        if channels is not None:
-            self.feature_names_out_ = copula_views._names([str(c) for c in channels])
-        else:
-            self.feature_names_out_ = copula_views.feature_names_out_
+        self.feature_names_out_ = copula_views._names(
+            channel_names(self, self.n_features_in_)
+        )
         self.view_slices_ = list(copula_views.view_slices_)
         self.alpha_ = list(getattr(vote, "alpha_", []))
         self.temperatures_ = dict(vote.temperatures_)
