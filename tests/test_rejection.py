@@ -629,6 +629,22 @@ def test_shared_covariance_distances_match_ledoit_wolf(n_features):
     assert model.shrinkage_ == pytest.approx(lw.shrinkage_)
 
 
+@pytest.mark.parametrize(
+    ("n_rows", "n_features"), [(30, 4), (12, 40), (9, 2500), (40, 40), (6, 1)]
+)
+def test_ledoit_wolf_shrinkage_matches_sklearn(n_rows, n_features):
+    """The weight from the smaller Gram matrix is scikit-learn's (blocked or not)."""
+    from sklearn.covariance import ledoit_wolf_shrinkage
+
+    from skcopula.rejection import _ledoit_wolf_shrinkage
+
+    rng = np.random.default_rng(n_rows + n_features)
+    R = rng.normal(size=(n_rows, n_features)) * rng.uniform(0.5, 3.0, n_features)
+    R -= R.mean(axis=0)
+    expected = ledoit_wolf_shrinkage(R, assume_centered=True)
+    assert _ledoit_wolf_shrinkage(R) == pytest.approx(expected, rel=1e-10, abs=1e-14)
+
+
 @pytest.mark.parametrize("n_features", [40, 4])
 def test_shared_covariance_held_out_match_refits(n_features):
     """Held-out: the class mean and covariance rebuilt without the row."""

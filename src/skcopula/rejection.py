@@ -153,6 +153,52 @@ def _class_locations(scores, y_encoded, n_classes, min_class_size=5):
     return locations, spread if spread > 0 else 1.0, own
 
 
+def _ledoit_wolf_shrinkage(R):
+    """Ledoit-Wolf shrinkage weight of centred rows ``R``, in the smaller space.
+
+    The weight of :func:`sklearn.covariance.ledoit_wolf_shrinkage` with
+    ``assume_centered=True``, from the same two sums, each computed from the
+    smaller of the ``p x p`` scatter ``R^T R`` and the ``n x n`` Gram matrix
+    ``R R^T``, whose squared Frobenius norms are equal: ``sum (R^T R)^2``,
+    and ``sum (R^2)^T R^2 = sum_i |r_i|^4``. The cost grows with
+    ``min(n, p)^2 max(n, p)``; scikit-learn's blocks always form ``p x p``
+    products, ``n p^2``, which for a few hundred motions of tens of
+    thousands of features is most of the fit.
+
+    Parameters
+    ----------
+    R : ndarray of shape (n_rows, n_features)
+        Centred rows (within-class residuals).
+
+    Returns
+    -------
+    shrinkage : float
+        In ``[0, 1]``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from sklearn.covariance import ledoit_wolf_shrinkage
+    >>> from skcopula.rejection import _ledoit_wolf_shrinkage
+    >>> R = np.random.default_rng(0).normal(size=(5, 40))
+    >>> bool(np.isclose(_ledoit_wolf_shrinkage(R), ledoit_wolf_shrinkage(R, True)))
+    True
+    """
+    n, p = R.shape
+    if p == 1:  # one feature: the weight changes nothing
+        return 0.0
+    squared_norms = np.einsum("ij,ij->i", R, R)
+    trace = squared_norms.sum() / n  # trace of the scatter R^T R / n
+    mu = trace / p
+    gram = R @ R.T if n <= p else R.T @ R
+    frobenius = float(np.einsum("ij,ij->", gram, gram)) / n**2  # |R^T R / n|^2
+    fourth = float(np.dot(squared_norms, squared_norms))
+    beta = (fourth / n - frobenius) / (p * n)
+    delta = (frobenius - 2.0 * mu * trace + p * mu**2) / p
+    beta = min(beta, delta)
+    return 0.0 if beta == 0 else float(beta / delta)
+
+
 class _SharedCovariance:
     """Squared Mahalanobis distances to class means, one shrunk covariance.
 
@@ -160,9 +206,10 @@ class _SharedCovariance:
     pooled, shrunk towards a multiple of the identity with the Ledoit-Wolf
     weight: ``C = (1 - s) R^T R / n + s mu I``, ``R`` the ``n`` residuals
     (every row minus its class mean), ``mu = trace(R^T R) / (n p)`` and
-    ``s`` from :func:`sklearn.covariance.ledoit_wolf_shrinkage`. With fewer
-    rows than features it is inverted in the dual (Woodbury), so the cost
-    grows with ``n^2 p``, never ``p^3``.
+    ``s`` the weight of :func:`sklearn.covariance.ledoit_wolf_shrinkage`
+    (computed by :func:`_ledoit_wolf_shrinkage`). With fewer rows than
+    features it is inverted in the dual (Woodbury), so the cost grows with
+    ``n^2 p``, never ``p^2`` or ``p^3``.
 
     ``held_out_`` gives the closed-form leave-one-out distance of every
     training row to its own class: the class mean and the covariance are
@@ -196,8 +243,6 @@ class _SharedCovariance:
     """
 
     def __init__(self, Z, y_encoded):
-        from sklearn.covariance import ledoit_wolf_shrinkage
-
         Z = np.asarray(Z, dtype=np.float64)
         y_encoded = np.asarray(y_encoded)
         n, p = Z.shape
@@ -207,8 +252,7 @@ class _SharedCovariance:
         R = Z - self.means_[y_encoded]
         mu = float(np.einsum("ij,ij->", R, R)) / (n * p)
         if mu > 0:
-            s = float(ledoit_wolf_shrinkage(R, assume_centered=True))
-            s = min(max(s, 0.0), 1.0)
+            s = min(max(_ledoit_wolf_shrinkage(R), 0.0), 1.0)
         else:  # no residual (one row per class): Euclidean distances
             mu, s = 1.0, 1.0
         self.shrinkage_ = s
