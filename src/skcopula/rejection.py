@@ -153,7 +153,7 @@ def _class_locations(scores, y_encoded, n_classes, min_class_size=5):
     return locations, spread if spread > 0 else 1.0, own
 
 
-def _ledoit_wolf_shrinkage(R):
+def _ledoit_wolf_shrinkage(R, gram=None):
     """Ledoit-Wolf shrinkage weight of centred rows ``R``, in the smaller space.
 
     The weight of :func:`sklearn.covariance.ledoit_wolf_shrinkage` with
@@ -169,6 +169,9 @@ def _ledoit_wolf_shrinkage(R):
     ----------
     R : ndarray of shape (n_rows, n_features)
         Centred rows (within-class residuals).
+    gram : ndarray, default=None
+        ``R R^T`` or ``R^T R`` when the caller has one (either: only its
+        Frobenius norm is used); by default the smaller is computed.
 
     Returns
     -------
@@ -190,7 +193,8 @@ def _ledoit_wolf_shrinkage(R):
     squared_norms = np.einsum("ij,ij->i", R, R)
     trace = squared_norms.sum() / n  # trace of the scatter R^T R / n
     mu = trace / p
-    gram = R @ R.T if n <= p else R.T @ R
+    if gram is None:
+        gram = R @ R.T if n <= p else R.T @ R
     frobenius = float(np.einsum("ij,ij->", gram, gram)) / n**2  # |R^T R / n|^2
     fourth = float(np.dot(squared_norms, squared_norms))
     beta = (fourth / n - frobenius) / (p * n)
@@ -250,19 +254,22 @@ class _SharedCovariance:
         counts = np.bincount(y_encoded, minlength=n_classes)
         self.means_ = weighted_templates(Z, y_encoded, n_classes)
         R = Z - self.means_[y_encoded]
+        self._dual = n < p
+        # The one Gram matrix of the residuals, in the smaller space: for the
+        # shrinkage weight and for both inverses below.
+        gram = R @ R.T if self._dual else R.T @ R
         mu = float(np.einsum("ij,ij->", R, R)) / (n * p)
         if mu > 0:
-            s = min(max(_ledoit_wolf_shrinkage(R), 0.0), 1.0)
+            s = min(max(_ledoit_wolf_shrinkage(R, gram), 0.0), 1.0)
         else:  # no residual (one row per class): Euclidean distances
             mu, s = 1.0, 1.0
         self.shrinkage_ = s
         self._lam = s * mu
-        self._dual = n < p
         self._R = R
-        self._K = self._inverse(R, n, s)
+        self._K = self._inverse(gram, n, s)
         # Leave-one-out: C0 from n - 1 rows, q = r^T C0^-1 r, then
         # Sherman-Morrison for the rank-one removal of b r r^T.
-        K0 = self._inverse(R, max(n - 1, 1), s)
+        K0 = self._inverse(gram, max(n - 1, 1), s)
         q = self._squared_norms(R, K0, R, self._lam, self._dual)
         own = counts[y_encoded]
         b = own / np.maximum(own - 1, 1)
@@ -271,15 +278,18 @@ class _SharedCovariance:
             held = b**2 * q / (1.0 - beta * q)
         self.held_out_ = np.where((own > 1) & (held >= 0), held, np.nan)
 
-    def _inverse(self, R, n_rows, s):
-        """The matrix of the quadratic form, for a covariance of ``n_rows`` rows."""
+    def _inverse(self, gram, n_rows, s):
+        """The matrix of the quadratic form, for a covariance of ``n_rows`` rows.
+
+        ``gram`` is ``R R^T`` in the dual, ``R^T R`` otherwise.
+        """
         if s >= 1.0:
             return None
+        eye = np.eye(gram.shape[0])
         if self._dual:
             c = n_rows * self._lam / (1.0 - s)
-            return np.linalg.inv(c * np.eye(R.shape[0]) + R @ R.T)
-        C = (1.0 - s) * (R.T @ R) / n_rows + self._lam * np.eye(R.shape[1])
-        return np.linalg.inv(C)
+            return np.linalg.inv(c * eye + gram)
+        return np.linalg.inv((1.0 - s) * gram / n_rows + self._lam * eye)
 
     @staticmethod
     def _squared_norms(D, K, R, lam, dual):
