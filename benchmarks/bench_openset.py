@@ -51,6 +51,7 @@ from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import StandardScaler
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
+from skcopula._compat import final_estimator
 from skcopula.model_selection import (
     HeldOutClassSplit,
     known_rejection_rate,
@@ -177,7 +178,10 @@ def methods(rate):
 
 
 def _aurocs(model, X, y, known):
-    """AUROC of the method's own score, of the nearest and of the ratio score."""
+    """AUROC of the method's own score, of the nearest and of the ratio score.
+
+    Also returns the method's own score (``kind="auto"``) of every motion.
+    """
     out = {}
     for kind in ("auto", "nearest", "ratio"):
         try:
@@ -185,7 +189,9 @@ def _aurocs(model, X, y, known):
         except ValueError:  # signed scores: the margin instead of the ratio
             score = unknown_score(model, X, kind="margin")
         out[kind] = unknown_auroc(y, score, known_classes=known)
-    return out
+        if kind == "auto":
+            own = score
+    return out, own
 
 
 def _class_aurocs(score, yt, known):
@@ -219,8 +225,7 @@ def _twin_error(factory, X, y, train, test, label, n_folds):
         warnings.simplefilter("ignore", UserWarning)
         model.fit([X[i] for i in fit_on], y[fit_on])
         pred = model.predict([X[i] for i in rest])
-    final = model[-1] if hasattr(model, "steps") else model
-    rejected = getattr(final, "unknown_label_", None)
+    rejected = getattr(final_estimator(model), "unknown_label_", None)
     return float(np.mean((pred != label) & (pred != rejected)))
 
 
@@ -252,10 +257,8 @@ def evaluate(factory, X, y, n_folds, seeds=(0,), per_class=False):
                 Xt, yt = [X[i] for i in test], y[test]
                 pred = model.predict(Xt)
                 known = model.classes_
-                final = model[-1] if hasattr(model, "steps") else model
-                label = final.unknown_label_
-                row = _aurocs(model, Xt, yt, known)
-                own = unknown_score(model, Xt, kind="auto") if per_class else None
+                label = final_estimator(model).unknown_label_
+                row, own = _aurocs(model, Xt, yt, known)
             row["known_rejected"] = known_rejection_rate(
                 yt, pred, known_classes=known, unknown_label=label
             )
@@ -383,10 +386,10 @@ def main(argv=None):
         for method, values in classes.items():
             auroc, error = np.array(values).T
             twin = error >= 0.10
-            alone = (
-                f"{auroc[~twin].mean():.3f} ({(~twin).sum()})" if (~twin).any() else "-"
+            alone, paired = (
+                f"{auroc[group].mean():.3f} ({group.sum()})" if group.any() else "-"
+                for group in (~twin, twin)
             )
-            paired = f"{auroc[twin].mean():.3f} ({twin.sum()})" if twin.any() else "-"
             print(f"  {method:<27} error < 10%: {alone}   error >= 10%: {paired}")
 
 
