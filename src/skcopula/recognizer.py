@@ -169,19 +169,12 @@ class _LinearResampling:
         frames = np.array([len(x) for x in motions], dtype=np.intp)
         row_bytes = 8 * motions[0].shape[1]
         self.tables = []
-        start = 0
-        budget = _TABLE_BYTES // row_bytes  # frames per table
-        while start < len(motions):
-            stop, size = start + 1, frames[start]
-            while stop < len(motions) and size + frames[stop] <= budget:
-                size += frames[stop]
-                stop += 1
-            if stop == start + 1:
-                table = motions[start]
+        for part in motion_slices(len(motions), row_bytes * frames, _TABLE_BYTES):
+            if part.stop == part.start + 1:
+                table = motions[part.start]
             else:
-                table = np.concatenate(motions[start:stop])
-            self.tables.append((slice(start, stop), table, frames[start:stop]))
-            start = stop
+                table = np.concatenate(motions[part])
+            self.tables.append((part, table, frames[part]))
 
     def resample(self, n_points):
         if len(self.tables) == 1:
