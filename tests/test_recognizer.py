@@ -422,7 +422,7 @@ def test_serial_lags_are_octaves_up_to_half():
 def test_recognizer_resample_linear_equals_lowpassresampler(table_bytes, monkeypatch):
     """The views' batched re-sampling is LowPassResampler's, bit for bit."""
     from skcopula import LowPassResampler, recognizer
-    from skcopula.recognizer import _resample_linear
+    from skcopula.recognizer import _LinearResampling
 
     monkeypatch.setattr(recognizer, "_TABLE_BYTES", table_bytes)
 
@@ -434,7 +434,8 @@ def test_recognizer_resample_linear_equals_lowpassresampler(table_bytes, monkeyp
         for n_points in (5, 64, 206, 256, 300):
             resampler = LowPassResampler(n_points, cutoff=None, method="linear")
             expected = resampler.fit(motions).transform(motions)
-            assert np.array_equal(_resample_linear(motions, n_points), expected)
+            resampled = _LinearResampling(motions).resample(n_points)
+            assert np.array_equal(resampled, expected)
 
 
 def _serial_reference(S, lags):

@@ -199,11 +199,6 @@ class _LinearResampling:
         return out
 
 
-def _resample_linear(motions, n_points):
-    """:class:`_LinearResampling` of motions to one length."""
-    return _LinearResampling(motions).resample(n_points)
-
-
 def _velocity(Z):
     """Positions and first differences, ``(n, T - 1, 2 m)``."""
     return np.concatenate([Z[:, 1:], np.diff(Z, axis=1)], axis=2)
