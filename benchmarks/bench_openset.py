@@ -1,7 +1,8 @@
 """Open-set recognition: rejection at a stated rate, measured like a detector.
 
 Run: ``python benchmarks/bench_openset.py [--datasets all|synthetic,vmg30,...]
-[--methods ...] [--folds 4] [--rate 0.05] [--repeats 3] [--per-class]``
+[--methods ...] [--folds 4] [--rate 0.05] [--repeats 3] [--per-class]
+[--tenth]``
 
 On every set of the development panel in ``../shared/data`` (skipped when
 absent) and on the generated data (``make_hand_motions("both",
@@ -32,6 +33,11 @@ AUROC, each with its closed-set error once it trains (one part in
 taken for a known one when it trains has a near twin, and the panel summary
 gives the mean AUROC of the classes with and without one.
 
+``--tenth`` prints instead, for the methods with a stated rate, the known
+motions rejected at the paper's protocol (every class known, one tenth of
+every class trains, 10 folds, in recording order and shuffled): how far the
+rate can be off with two or three training motions per class.
+
 MiniRocket (aeon, the ``peers`` extra) is the peer: its ridge classifier's
 decision scores under the same :class:`~skcopula.rejection.OpenSetClassifier`.
 Run the script with a Python that has aeon for that column; without aeon the
@@ -54,6 +60,7 @@ from skcopula import CopulaTemplateClassifier, LowPassResampler
 from skcopula._compat import final_estimator
 from skcopula.model_selection import (
     HeldOutClassSplit,
+    InvertedStratifiedKFold,
     known_rejection_rate,
     open_set_accuracy,
     unknown_auroc,
@@ -284,6 +291,66 @@ def evaluate(factory, X, y, n_folds, seeds=(0,), per_class=False):
     return mean, se, per
 
 
+def known_rejection_tenth(factory, X, y):
+    """Known motions rejected at the paper's 1/10 protocol, folds shuffled or not.
+
+    Every class is known (closed set): ``InvertedStratifiedKFold(10)``, one
+    tenth of every class trains and the rest tests, with the parts in
+    recording order and shuffled (seed 0); the mean over the 10 folds of
+    :func:`~skcopula.model_selection.known_rejection_rate`.
+    """
+    out = {}
+    for shuffle in (False, True):
+        cv = InvertedStratifiedKFold(
+            10, shuffle=shuffle, random_state=0 if shuffle else None
+        )
+        rates = []
+        for train, test in cv.split(X, y):
+            model = factory()
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)
+                model.fit([X[i] for i in train], y[train])
+                pred = model.predict([X[i] for i in test])
+            rates.append(
+                known_rejection_rate(
+                    y[test],
+                    pred,
+                    known_classes=model.classes_,
+                    unknown_label=final_estimator(model).unknown_label_,
+                )
+            )
+        out["shuffled" if shuffle else "in order"] = float(np.mean(rates))
+    return out
+
+
+def main_tenth(names, table):
+    """The ``--tenth`` table: the stated rate at few training motions per class."""
+    print(
+        "Known motions rejected at the paper's protocol (1/10 of every class "
+        "trains, 10 folds), every class known:\n"
+    )
+    print(
+        f"{'dataset':<13} {'method':<27} {'train/class':>11} "
+        f"{'in order':>9} {'shuffled':>9} (asked)"
+    )
+    for name in names:
+        data = load(name)
+        if data is None:
+            print(f"{name:<13} (absent: {DATA} not found)")
+            continue
+        X, y = data
+        per_class = int(np.median(np.unique(y, return_counts=True)[1])) // 10
+        for method, (factory, asked) in table.items():
+            if asked is None:
+                continue
+            rates = known_rejection_tenth(factory, X, y)
+            print(
+                f"{name:<13} {method:<27} {per_class:11d} "
+                f"{rates['in order']:9.1%} {rates['shuffled']:9.1%} ({asked:.0%})",
+                flush=True,
+            )
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--datasets", default="all")
@@ -302,6 +369,11 @@ def main(argv=None):
         help="also every held-out class's AUROC and its closed-set error once it "
         "trains (one more fit per held-out class and split)",
     )
+    parser.add_argument(
+        "--tenth",
+        action="store_true",
+        help="instead: known motions rejected at the paper's 1/10 protocol",
+    )
     args = parser.parse_args(argv)
     if args.repeats < 1:
         parser.error(f"--repeats must be at least 1; got {args.repeats}")
@@ -313,6 +385,8 @@ def main(argv=None):
     if not _has_aeon():
         table = {k: v for k, v in table.items() if "MiniRocket" not in k}
         print("note: aeon is not installed; the MiniRocket peer is skipped.")
+    if args.tenth:
+        return main_tenth(names, table)
     seeds = tuple(range(args.repeats))
     print(
         f"Held-out classes: a quarter of the classes never train; known classes "
