@@ -291,6 +291,16 @@ def evaluate(factory, X, y, n_folds, seeds=(0,), per_class=False):
     return mean, se, per
 
 
+def _present(names):
+    """``(name, X, y)`` of every dataset that is present; a line for the others."""
+    for name in names:
+        data = load(name)
+        if data is None:
+            print(f"{name:<13} (absent: {DATA} not found)")
+            continue
+        yield (name, *data)
+
+
 def known_rejection_tenth(factory, X, y):
     """Known motions rejected at the paper's 1/10 protocol, folds shuffled or not.
 
@@ -333,12 +343,7 @@ def main_tenth(names, table):
         f"{'dataset':<13} {'method':<27} {'train/class':>11} "
         f"{'in order':>9} {'shuffled':>9} (asked)"
     )
-    for name in names:
-        data = load(name)
-        if data is None:
-            print(f"{name:<13} (absent: {DATA} not found)")
-            continue
-        X, y = data
+    for name, X, y in _present(names):
         per_class = int(np.median(np.unique(y, return_counts=True)[1])) // 10
         for method, (factory, asked) in table.items():
             if asked is None:
@@ -404,12 +409,7 @@ def main(argv=None):
     best = {}
     rejected = {}
     classes = {}
-    for name in names:
-        data = load(name)
-        if data is None:
-            print(f"{name:<13} (absent: {DATA} not found)")
-            continue
-        X, y = data
+    for name, X, y in _present(names):
         for method, (factory, asked) in table.items():
             m, se, per = evaluate(factory, X, y, args.folds, seeds, args.per_class)
             asked_txt = "  -  " if asked is None else f"{asked:5.0%}"
