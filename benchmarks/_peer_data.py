@@ -1,10 +1,11 @@
 """Data of the peer benchmarks: the generator and the real recordings.
 
-The development panel is seven public sets in ``../shared/data`` (see its
+The development panel is eight public sets in ``../shared/data`` (see its
 README): the VMG30 glove (the 23 glove sensors, columns 2-24 of every trial
 file; the two quaternions are left out), and the UEA sets NATOPS, Libras,
-Epilepsy, RacketSports, UWaveGestureLibrary and BasicMotions (train and test
-files pooled: the benchmark makes its own splits). ``synthetic`` is the
+Epilepsy, RacketSports, UWaveGestureLibrary, BasicMotions and PenDigits
+(train and test files pooled, train first: the benchmark makes its own
+splits; :func:`default_split` gives the files' own train/test split). ``synthetic`` is the
 built-in generator with one subject (23 classes x 10 trials);
 ``synthetic-subjects`` has four subjects and their ``groups``, for the
 leave-one-subject-out protocol. The package readers are used when they are
@@ -25,8 +26,9 @@ UEA = {
     "racketsports": "RacketSports",
     "uwave": "UWaveGestureLibrary",
     "basicmotions": "BasicMotions",
+    "pendigits": "PenDigits",
 }
-#: The seven sets of the development panel, in the order of the tables.
+#: The eight sets of the development panel, in the order of the tables.
 PANEL = ("vmg30", *UEA)
 
 
@@ -57,12 +59,12 @@ def _parse_ts(path):
     return X, np.asarray(y)
 
 
-def _read_uea(problem):
+def _read_uea(problem, parts=("TRAIN", "TEST")):
     folder = DATA / f"uea-{problem.lower()}"
     if not folder.is_dir():
         return None
     Xs, ys = [], []
-    for part in ("TRAIN", "TEST"):
+    for part in parts:
         path = folder / f"{problem}_{part}.ts"
         try:
             from skcopula.datasets import read_ts
@@ -73,6 +75,23 @@ def _read_uea(problem):
         Xs.extend(np.asarray(m, dtype=np.float64) for m in X)
         ys.extend(list(y))
     return Xs, np.asarray(ys)
+
+
+def default_split(name, n_motions):
+    """``(train, test)`` indices of a UEA set's own files into :func:`load`'s.
+
+    ``load`` pools the ``TRAIN`` file's motions first, then the ``TEST``
+    file's (``n_motions`` in all), so the archive's default split is the
+    first ``n_train`` motions against the rest. None for a set without such
+    files (VMG30, the generated data) or when the set is absent.
+    """
+    if name not in UEA:
+        return None
+    train = _read_uea(UEA[name], parts=("TRAIN",))
+    if train is None:
+        return None
+    n_train = len(train[1])
+    return np.arange(n_train), np.arange(n_train, n_motions)
 
 
 def load(name):

@@ -86,7 +86,7 @@ from skcopula.preprocessing import resample  # noqa: E402
 from skcopula.recognizer import VIEWS, CopulaRecognizer  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _peer_data import PANEL, load  # noqa: E402
+from _peer_data import PANEL, UEA, default_split, load  # noqa: E402
 
 #: The baselines run at the paper's number of re-sampled points (fixed in
 #: advance, not chosen on the folds); with every frame they are far weaker.
@@ -115,24 +115,51 @@ def _nn_euclidean():
     return make_pipeline(FunctionTransformer(_znormalised), KNeighborsClassifier(1))
 
 
-class MiniRocketOnMotions(ClassifierMixin, BaseEstimator):
-    """aeon's MiniRocketClassifier on motions linearly re-sampled to one length.
+#: aeon's peers: name -> (module, class). MultiRocket-Hydra needs torch.
+AEON_PEERS = {
+    "minirocket": ("aeon.classification.convolution_based", "MiniRocketClassifier"),
+    "multirocket-hydra": (
+        "aeon.classification.convolution_based",
+        "MultiRocketHydraClassifier",
+    ),
+    "quant": ("aeon.classification.interval_based", "QUANTClassifier"),
+}
+#: Shortest length a peer takes (shorter motions are linearly re-sampled up
+#: to it): MiniRocket's dilations need 9 frames.
+AEON_MIN_LENGTH = {"minirocket": 9, "multirocket-hydra": 9, "quant": 1}
 
-    The length is the median training length (at least 9, MiniRocket's
-    shortest); aeon wants channel-major ``(n, m, T)`` arrays.
+
+class AeonOnMotions(ClassifierMixin, BaseEstimator):
+    """An aeon classifier on motions linearly re-sampled to one length.
+
+    ``length="median"`` is the median training length; an int is that
+    length. Either is raised to the peer's shortest (9 frames for the
+    convolution peers: PenDigits' 8-point motions are re-sampled to 9).
+    aeon wants channel-major ``(n, m, T)`` arrays; every peer runs with
+    ``n_jobs=1``.
     """
 
-    def __init__(self, random_state=0):
+    def __init__(self, peer="minirocket", length="median", random_state=0):
+        self.peer = peer
+        self.length = length
         self.random_state = random_state
 
     def _array(self, X):
         return np.transpose(resample(X, self.length_, method="linear"), (0, 2, 1))
 
     def fit(self, X, y):
-        from aeon.classification.convolution_based import MiniRocketClassifier
+        import importlib
 
-        self.length_ = max(9, int(np.median([len(m) for m in X])))
-        self.model_ = MiniRocketClassifier(random_state=self.random_state, n_jobs=1)
+        module, name = AEON_PEERS[self.peer]
+        cls = getattr(importlib.import_module(module), name)
+        length = self.length
+        if length == "median":
+            length = int(np.median([len(m) for m in X]))
+        self.length_ = max(AEON_MIN_LENGTH[self.peer], int(length))
+        params = {"random_state": self.random_state}
+        if "n_jobs" in cls().get_params():
+            params["n_jobs"] = 1
+        self.model_ = cls(**params)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)
             self.model_.fit(self._array(X), np.asarray(y))
@@ -145,6 +172,35 @@ class MiniRocketOnMotions(ClassifierMixin, BaseEstimator):
             return self.model_.predict(self._array(X))
 
 
+#: The aeon peers of the tables: label -> (peer, length).
+PEERS = {
+    "MiniRocket": ("minirocket", "median"),
+    "MiniRocket @64": ("minirocket", 64),
+    "MultiRocket-Hydra": ("multirocket-hydra", "median"),
+    "QUANT": ("quant", "median"),
+}
+#: Package each peer needs beyond aeon.
+PEER_PACKAGES = {"MultiRocket-Hydra": ("aeon", "torch")}
+
+#: HIVE-COTE 2's published accuracy (%) on the archive's default split
+#: (Middlehurst et al., Machine Learning 110, 2021; results file
+#: MTSC-SOTA-DefaultTrainTest.csv of the hivecote2-2021 results repository),
+#: the figures quoted in the project's issue; no figure for the others.
+HC2_DEFAULT = {
+    "libras": 93.3,
+    "epilepsy": 100.0,
+    "natops": 89.4,
+    "racketsports": 90.8,
+    "uwave": 92.8,
+    "basicmotions": 100.0,
+}
+
+
+def _peer(label):
+    peer, length = PEERS[label]
+    return lambda: AeonOnMotions(peer, length)
+
+
 METHODS = {
     "EC (paper)": lambda: make_pipeline(LowPassResampler(), CopulaTemplateClassifier()),
     "CopulaRecognizer": CopulaRecognizer,
@@ -152,7 +208,7 @@ METHODS = {
     "GMM @15": lambda: _baseline("GMM"),
     "HMM @15": lambda: _baseline("HMM"),
     "1-NN Euclidean": _nn_euclidean,
-    "MiniRocket": MiniRocketOnMotions,
+    **{label: _peer(label) for label in PEERS},
 }
 BASELINES = ("TC @15", "GMM @15", "HMM @15")
 
@@ -221,19 +277,41 @@ def resolve_methods(specs):
     return resolved
 
 
-def _aeon_available():
-    try:
-        import aeon  # noqa: F401
-    except ImportError:
-        return False
-    return True
+def _missing_packages(label):
+    """Packages a peer needs that do not import (empty for skcopula's methods)."""
+    if label not in PEERS:
+        return []
+    import importlib.util
+
+    needed = PEER_PACKAGES.get(label, ("aeon",))
+    return [p for p in needed if importlib.util.find_spec(p) is None]
 
 
-def _warm_up_minirocket():
-    """Compile MiniRocket's numba kernels outside the timed folds."""
+def _available(methods):
+    """The methods whose packages import; a note for each one skipped."""
+    kept = []
+    for method in methods:
+        missing = _missing_packages(method)
+        if missing:
+            print(
+                f"{method} skipped: {', '.join(missing)} not installed (the peers "
+                "extra; MultiRocket-Hydra also needs torch)."
+            )
+        else:
+            kept.append(method)
+    return kept
+
+
+def _warm_up(methods, factories):
+    """Compile the peers' numba kernels outside the timed folds."""
     rng = np.random.default_rng(0)
-    X = [rng.normal(size=(20, 2)) for _ in range(6)]
-    MiniRocketOnMotions().fit(X, np.repeat([0, 1], 3)).predict(X)
+    X = [rng.normal(size=(20, 2)) for _ in range(8)]
+    y = np.repeat([0, 1], 4)
+    for method in methods:
+        if method in PEERS:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                factories[method]().fit(X, y).predict(X)
 
 
 def _splits(X, y, groups, n_folds):
@@ -244,26 +322,80 @@ def _splits(X, y, groups, n_folds):
     return [s for _, s in zip(range(n_folds), splits, strict=False)]
 
 
-def evaluate(methods, X, y, splits, factories=None):
-    """Rates per fold and total fit + predict seconds of every method.
+class ResultCache:
+    """Rates and seconds of the aeon peers, kept in a JSON file between runs.
 
-    ``factories`` maps the names to factories (:data:`METHODS` by default).
+    A peer's result on one split of one set does not depend on skcopula's
+    code, so a run that only changes the recogniser re-uses it instead of
+    re-fitting the peers (the seconds are those of the run that made it).
+    The key names the set, the split, the peer and aeon's version. Only
+    :data:`PEERS` are cached; with ``path=None`` nothing is.
+    """
+
+    def __init__(self, path=None):
+        self.path = None if path is None else Path(path)
+        self.data = {}
+        if self.path is not None and self.path.exists():
+            self.data = json.loads(self.path.read_text())
+
+    @staticmethod
+    def _key(dataset, split, method):
+        from importlib.metadata import version
+
+        return f"{dataset}|{split}|{method}|aeon {version('aeon')}"
+
+    def get(self, dataset, split, method):
+        if self.path is None or method not in PEERS:
+            return None
+        return self.data.get(self._key(dataset, split, method))
+
+    def put(self, dataset, split, method, result):
+        if self.path is None or method not in PEERS:
+            return
+        self.data[self._key(dataset, split, method)] = result
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = self.path.with_suffix(".tmp")
+        tmp.write_text(json.dumps(self.data, indent=0, sort_keys=True))
+        tmp.replace(self.path)  # atomic: a killed run leaves the old file
+
+
+def evaluate(methods, X, y, splits, factories=None, cache=None, dataset=None):
+    """Rates per split and fit + predict seconds (wall, CPU) of every method.
+
+    ``splits`` are ``(train, test)`` pairs, or ``(key, train, test)``
+    triples whose ``key`` names the split in ``cache`` (a
+    :class:`ResultCache`, for the peers). ``factories`` maps the names to
+    factories (:data:`METHODS` by default). Returns ``rates, wall, cpu``:
+    a list of rates per method and their summed wall-clock and CPU
+    seconds (the process's, every thread included).
     """
     factories = METHODS if factories is None else factories
+    cache = ResultCache() if cache is None else cache
     rates = {m: [] for m in methods}
-    seconds = dict.fromkeys(methods, 0.0)
-    for train, test in splits:
+    wall = dict.fromkeys(methods, 0.0)
+    cpu = dict.fromkeys(methods, 0.0)
+    for i, split in enumerate(splits):
+        key, train, test = split if len(split) == 3 else (f"split{i}", *split)
         X_train, X_test = [X[i] for i in train], [X[i] for i in test]
         for method in methods:
-            model = factories[method]()
-            start = time.perf_counter()
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore")
-                model.fit(X_train, y[train])
-                pred = model.predict(X_test)
-            seconds[method] += time.perf_counter() - start
-            rates[method].append(float(np.mean(np.asarray(pred) == y[test])))
-    return rates, seconds
+            result = cache.get(dataset, key, method)
+            if result is None:
+                model = factories[method]()
+                start, start_cpu = time.perf_counter(), time.process_time()
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    model.fit(X_train, y[train])
+                    pred = model.predict(X_test)
+                result = {
+                    "rate": float(np.mean(np.asarray(pred) == y[test])),
+                    "wall": time.perf_counter() - start,
+                    "cpu": time.process_time() - start_cpu,
+                }
+                cache.put(dataset, key, method, result)
+            rates[method].append(result["rate"])
+            wall[method] += result["wall"]
+            cpu[method] += result["cpu"]
+    return rates, wall, cpu
 
 
 def _fmt_rate(values):
@@ -272,18 +404,269 @@ def _fmt_rate(values):
     return f"{mean:5.1f}% | {std:4.1f}"
 
 
+def _mean_std(values):
+    if len(values) == 1:
+        return f"{100 * values[0]:.1f}"
+    return f"{100 * np.mean(values):.1f} ± {100 * np.std(values, ddof=1):.1f}"
+
+
+#: The peers a recogniser is measured against ("the best peer").
+BEST_OF = ("MiniRocket", "MultiRocket-Hydra", "QUANT")
+
+
+def _reference_minirocket(means, cpu):
+    """The MiniRocket configuration the cost is measured against.
+
+    The faster of the median-length and the 64-frame configurations (CPU
+    seconds over the panel) if its panel mean is within a point of the
+    other's, else the more accurate one. ``means`` and ``cpu`` map the
+    methods to their panel mean (%) and summed CPU seconds.
+    """
+    present = [m for m in ("MiniRocket", "MiniRocket @64") if m in cpu]
+    if len(present) < 2:
+        return present[0] if present else None
+    fast, slow = sorted(present, key=lambda m: cpu[m])
+    return fast if means[fast] >= means[slow] - 1.0 else slow
+
+
+def _panel_summary(methods, summary, panel_wall, panel_cpu, what):
+    """Print the panel mean, summed seconds and cost against MiniRocket."""
+    if not any(summary.values()):
+        return
+    n_sets = len(next(iter(summary.values())))
+    means = {m: 100 * np.mean(summary[m]) for m in methods}
+    ref = _reference_minirocket(means, panel_cpu)
+    print(
+        f"\nPanel ({n_sets} sets, {what}): mean rate, fit + predict seconds summed "
+        f"over the sets, CPU seconds / {ref or 'MiniRocket'}'s"
+        + (
+            " (the faster MiniRocket configuration within a point of the other's "
+            "panel mean)"
+            if ref
+            else ""
+        )
+    )
+    print("| method | panel mean | wall s | CPU s | x MiniRocket (CPU) |")
+    print("|---|---|---|---|---|")
+    for method in methods:
+        ratio = f"{panel_cpu[method] / panel_cpu[ref]:.2f}" if ref else "-"
+        print(
+            f"| {method} | {means[method]:.1f}% | {panel_wall[method]:.1f} | "
+            f"{panel_cpu[method]:.1f} | {ratio} |"
+        )
+
+
+def main_tenth(methods, factories, datasets, n_folds, cache):
+    """The 1/10 protocol (and loso on the generated subjects): one long table."""
+    print(
+        f"rate = mean | std (ddof=1) over the folds ({n_folds} inverted folds of "
+        "the 1/10 protocol; leave-one-subject-out on synthetic-subjects); "
+        "seconds = fit + predict summed over the folds (wall clock and CPU)\n"
+    )
+    print("| dataset | protocol | method | rate | std | wall s | CPU s |")
+    print("|---|---|---|---|---|---|---|")
+    summary = {m: [] for m in methods}
+    panel_wall = dict.fromkeys(methods, 0.0)
+    panel_cpu = dict.fromkeys(methods, 0.0)
+    for name in datasets:
+        data = load(name)
+        if data is None:
+            print(f"| {name} | | (recordings not found, skipped) | | | | |")
+            continue
+        X, y, groups = (*data, None)[:3]
+        protocol = "loso" if groups is not None else "tenth"
+        splits = [
+            (f"{protocol}{i}", *s) for i, s in enumerate(_splits(X, y, groups, n_folds))
+        ]
+        rates, wall, cpu = evaluate(methods, X, y, splits, factories, cache, name)
+        for method in methods:
+            print(
+                f"| {name} | {protocol} | {method} | {_fmt_rate(rates[method])} | "
+                f"{wall[method]:.2f} | {cpu[method]:.2f} |",
+                flush=True,
+            )
+        if name in PANEL:
+            for method in methods:
+                summary[method].append(np.mean(rates[method]))
+                panel_wall[method] += wall[method]
+                panel_cpu[method] += cpu[method]
+    _panel_summary(methods, summary, panel_wall, panel_cpu, "1/10")
+    return 0
+
+
+def _wide_cells(rates, methods):
+    """Rate cells of the methods, then the best peer's and the recogniser's gap."""
+    cells = [_mean_std(rates[m]) for m in methods]
+    peers = [m for m in BEST_OF if m in rates]
+    if not peers or "CopulaRecognizer" not in rates:
+        return [*cells, "", ""]
+    best = max(peers, key=lambda m: np.mean(rates[m]))
+    diff = 100 * (np.mean(rates["CopulaRecognizer"]) - np.mean(rates[best]))
+    return [*cells, f"{100 * np.mean(rates[best]):.1f} ({best})", f"{diff:+.1f}"]
+
+
+def main_default(methods, factories, datasets, cache):
+    """The archive's own train/test split of every UEA panel set."""
+    print(
+        "Default split (the .ts files' own TRAIN and TEST), accuracy in %; the "
+        "peers see motions linearly re-sampled to the median training length "
+        "(MiniRocket @64: to 64 frames; PenDigits' 8 frames go up to 9 for "
+        "MiniRocket and MultiRocket-Hydra); HIVE-COTE 2: published figures "
+        "(Middlehurst et al. 2021), not run here\n"
+    )
+    header = " | ".join(methods)
+    print(
+        f"| set (train/test) | {header} | HIVE-COTE 2 (published) | best peer | "
+        "CopulaRecognizer - best |"
+    )
+    print("|---|" + "---|" * (len(methods) + 3))
+    summary = {m: [] for m in methods}
+    panel_wall = dict.fromkeys(methods, 0.0)
+    panel_cpu = dict.fromkeys(methods, 0.0)
+    seconds = []
+    for name in datasets:
+        data = load(name) if name in UEA else None  # the UEA sets have files
+        split = None if data is None else default_split(name, len(data[1]))
+        if split is None:
+            print(f"| {name} | (no default split or not found, skipped) |")
+            continue
+        X, y = data[:2]
+        train, test = split
+        rates, wall, cpu = evaluate(
+            methods, X, y, [("default", train, test)], factories, cache, name
+        )
+        hc2 = HC2_DEFAULT.get(name)
+        cells = _wide_cells(rates, methods)
+        cells.insert(len(methods), "-" if hc2 is None else f"{hc2:.1f}")
+        print(
+            f"| {name} ({len(train)}/{len(test)}) | " + " | ".join(cells) + " |",
+            flush=True,
+        )
+        seconds.append((name, wall, cpu))
+        for method in methods:
+            summary[method].append(rates[method][0])
+            panel_wall[method] += wall[method]
+            panel_cpu[method] += cpu[method]
+    print("\nfit + predict seconds, CPU (wall)")
+    print("| set | " + " | ".join(methods) + " |")
+    print("|---|" + "---|" * len(methods))
+    for name, wall, cpu in seconds:
+        cells = [f"{cpu[m]:.1f} ({wall[m]:.1f})" for m in methods]
+        print(f"| {name} | " + " | ".join(cells) + " |")
+    _panel_summary(methods, summary, panel_wall, panel_cpu, "default split")
+    return 0
+
+
+#: Training fractions of the learning curve, and its seeded repeats.
+CURVE_FRACTIONS = (0.1, 0.25, 0.5)
+CURVE_REPEATS = 5
+
+
+def _curve_splits(y, fraction, repeats=CURVE_REPEATS):
+    """Stratified ``fraction`` of the pooled motions trains, the rest tests."""
+    from sklearn.model_selection import StratifiedShuffleSplit
+
+    # At least one training motion per class, at least one test motion.
+    n_train = max(int(round(fraction * len(y))), len(np.unique(y)))
+    cv = StratifiedShuffleSplit(repeats, train_size=n_train, random_state=0)
+    return [
+        (f"curve{fraction:g}/{i}", train, test)
+        for i, (train, test) in enumerate(cv.split(np.zeros(len(y)), y))
+    ]
+
+
+def main_curve(methods, factories, datasets, cache):
+    """Learning curve: 1/10, 1/4, 1/2 of the pooled motions, then the default split."""
+    print(
+        f"Learning curve: a stratified 1/10, 1/4 and 1/2 of the pooled motions "
+        f"trains, the rest tests ({CURVE_REPEATS} seeded repeats, mean ± std, "
+        "ddof=1), then the archive's default split (one split); accuracy in %, "
+        "peers as in --protocol default\n"
+    )
+    print(
+        "| set | training | per class | " + " | ".join(methods) + " | best peer | "
+        "CopulaRecognizer - best |"
+    )
+    print("|---|---|---|" + "---|" * (len(methods) + 2))
+    gaps = {}
+    for name in datasets:
+        data = load(name)
+        if data is None:
+            print(f"| {name} | (recordings not found, skipped) |")
+            continue
+        X, y = data[:2]
+        sizes = [(f"1/{round(1 / f)}", _curve_splits(y, f)) for f in CURVE_FRACTIONS]
+        split = default_split(name, len(y))
+        if split is not None:
+            sizes.append(("default", [("default", *split)]))
+        for size, splits in sizes:
+            rates, _, _ = evaluate(methods, X, y, splits, factories, cache, name)
+            per_class = np.median(np.unique(y[splits[0][1]], return_counts=True)[1])
+            cells = _wide_cells(rates, methods)
+            print(
+                f"| {name} | {size} | {per_class:g} | " + " | ".join(cells) + " |",
+                flush=True,
+            )
+            peers = [m for m in BEST_OF if m in rates]
+            if peers and "CopulaRecognizer" in rates:
+                best = max(np.mean(rates[m]) for m in peers)
+                diff = 100 * (np.mean(rates["CopulaRecognizer"]) - best)
+                gaps.setdefault(size, []).append((name, diff))
+    if gaps:
+        print("\nCopulaRecognizer - best peer, per training size")
+        print("| training | mean | worst (set) | sets within 2 points |")
+        print("|---|---|---|---|")
+        for size, values in gaps.items():
+            worst = min(values, key=lambda v: v[1])
+            within = sum(d >= -2.0 for _, d in values)
+            print(
+                f"| {size} | {np.mean([d for _, d in values]):+.1f} | "
+                f"{worst[1]:+.1f} ({worst[0]}) | {within} of {len(values)} |"
+            )
+    return 0
+
+
+#: Methods of each protocol when --methods is not given.
+DEFAULT_METHODS = {
+    "tenth": tuple(METHODS),
+    "default": ("CopulaRecognizer", *PEERS),
+    "curve": ("CopulaRecognizer", "MiniRocket", "MultiRocket-Hydra", "QUANT"),
+}
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument(
-        "--datasets", default=",".join((*PANEL, "synthetic", "synthetic-subjects"))
+        "--datasets",
+        default=None,
+        help="comma-separated; the panel and the generated data at --protocol "
+        "tenth, the panel otherwise",
     )
     parser.add_argument(
         "--methods",
-        default=",".join(METHODS),
+        default=None,
         help="comma-separated names: the script's, or [registry:]NAME[@k] of the "
         "method registry",
     )
+    parser.add_argument(
+        "--protocol",
+        choices=("tenth", "default"),
+        default="tenth",
+        help="tenth: the paper's 1/10 (inverted folds); default: the .ts files' "
+        "own train/test split",
+    )
+    parser.add_argument(
+        "--learning-curve",
+        action="store_true",
+        help="1/10, 1/4, 1/2 of the pooled motions (5 seeded repeats) and the "
+        "default split",
+    )
     parser.add_argument("--folds", type=int, default=None, help="10 (3 for --ablation)")
+    parser.add_argument(
+        "--cache",
+        default=None,
+        help="JSON file keeping the aeon peers' results between runs (none by default)",
+    )
     parser.add_argument("--scale", action="store_true", help="memory and cost of fit")
     parser.add_argument(
         "--ablation", action="store_true", help="the table behind the defaults"
@@ -296,61 +679,25 @@ def main(argv=None):
         return main_scale()
     if args.ablation:
         return main_ablation(args.folds or 3)
-    args.folds = args.folds or 10
+    mode = "curve" if args.learning_curve else args.protocol
+    names = DEFAULT_METHODS[mode] if args.methods is None else args.methods.split(",")
     try:
-        factories = resolve_methods([m.strip() for m in args.methods.split(",")])
+        factories = resolve_methods([m.strip() for m in names])
     except ValueError as error:
         parser.error(str(error))
-    methods = list(factories)
-    if "MiniRocket" in methods:
-        if _aeon_available():
-            _warm_up_minirocket()
-        else:
-            print("MiniRocket skipped: aeon is not installed (the peers extra).")
-            methods.remove("MiniRocket")
-    print(
-        f"rate = mean | std (ddof=1) over the folds ({args.folds} inverted folds of "
-        "the 1/10 protocol; leave-one-subject-out on synthetic-subjects); "
-        "seconds = fit + predict summed over the folds\n"
-    )
-    print("| dataset | protocol | method | rate | std | fit+predict s |")
-    print("|---|---|---|---|---|---|")
-    summary = {m: [] for m in methods}
-    panel_seconds = dict.fromkeys(methods, 0.0)
-    for name in args.datasets.split(","):
-        data = load(name)
-        if data is None:
-            print(f"| {name} | | (recordings not found, skipped) | | | |")
-            continue
-        X, y, groups = (*data, None)[:3]
-        protocol = "loso" if groups is not None else "tenth"
-        splits = _splits(X, y, groups, args.folds)
-        rates, seconds = evaluate(methods, X, y, splits, factories)
-        for method in methods:
-            print(
-                f"| {name} | {protocol} | {method} | {_fmt_rate(rates[method])} | "
-                f"{seconds[method]:.2f} |",
-                flush=True,
-            )
-        if name in PANEL:
-            for method in methods:
-                summary[method].append(np.mean(rates[method]))
-                panel_seconds[method] += seconds[method]
-    if any(summary.values()):
-        n_sets = len(next(iter(summary.values())))
-        print(
-            f"\nPanel ({n_sets} sets): mean rate, summed seconds, time / MiniRocket's"
-        )
-        print("| method | panel mean | fit+predict s | x MiniRocket |")
-        print("|---|---|---|---|")
-        ref = panel_seconds.get("MiniRocket")
-        for method in methods:
-            ratio = f"{panel_seconds[method] / ref:.2f}" if ref else "-"
-            print(
-                f"| {method} | {100 * np.mean(summary[method]):.1f}% | "
-                f"{panel_seconds[method]:.2f} | {ratio} |"
-            )
-    return 0
+    methods = _available(list(factories))
+    _warm_up(methods, factories)
+    cache = ResultCache(args.cache)
+    if args.datasets is None:
+        extra = ("synthetic", "synthetic-subjects") if mode == "tenth" else ()
+        datasets = (*PANEL, *extra)
+    else:
+        datasets = args.datasets.split(",")
+    if mode == "curve":
+        return main_curve(methods, factories, datasets, cache)
+    if mode == "default":
+        return main_default(methods, factories, datasets, cache)
+    return main_tenth(methods, factories, datasets, args.folds or 10, cache)
 
 
 #: One change at a time from CopulaRecognizer's defaults.
