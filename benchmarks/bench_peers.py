@@ -160,6 +160,10 @@ class AeonOnMotions(ClassifierMixin, BaseEstimator):
         if "n_jobs" in cls().get_params():
             params["n_jobs"] = 1
         self.model_ = cls(**params)
+        if self.peer == "multirocket-hydra":
+            import torch
+
+            torch.set_num_threads(1)  # Hydra's convolutions: one thread, too
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)
             self.model_.fit(self._array(X), np.asarray(y))
@@ -382,12 +386,19 @@ def evaluate(methods, X, y, splits, factories=None, cache=None, dataset=None):
             if result is None:
                 model = factories[method]()
                 start, start_cpu = time.perf_counter(), time.process_time()
-                with warnings.catch_warnings():
-                    warnings.simplefilter("ignore")
-                    model.fit(X_train, y[train])
-                    pred = model.predict(X_test)
+                try:
+                    with warnings.catch_warnings():
+                        warnings.simplefilter("ignore")
+                        model.fit(X_train, y[train])
+                        pred = model.predict(X_test)
+                    rate = float(np.mean(np.asarray(pred) == y[test]))
+                except Exception as error:  # a peer that fails: say so, go on
+                    if method not in PEERS:
+                        raise
+                    print(f"{method} failed on {dataset} ({key}): {error!r}")
+                    rate = float("nan")
                 result = {
-                    "rate": float(np.mean(np.asarray(pred) == y[test])),
+                    "rate": rate,
                     "wall": time.perf_counter() - start,
                     "cpu": time.process_time() - start_cpu,
                 }
@@ -405,6 +416,8 @@ def _fmt_rate(values):
 
 
 def _mean_std(values):
+    if np.isnan(values).any():
+        return "fails"
     if len(values) == 1:
         return f"{100 * values[0]:.1f}"
     return f"{100 * np.mean(values):.1f} ± {100 * np.std(values, ddof=1):.1f}"
@@ -434,6 +447,7 @@ def _panel_summary(methods, summary, panel_wall, panel_cpu, what):
     if not any(summary.values()):
         return
     n_sets = len(next(iter(summary.values())))
+    # A peer that failed on a set has no panel mean (nan, printed as such).
     means = {m: 100 * np.mean(summary[m]) for m in methods}
     ref = _reference_minirocket(means, panel_cpu)
     print(
@@ -497,7 +511,7 @@ def main_tenth(methods, factories, datasets, n_folds, cache):
 def _wide_cells(rates, methods):
     """Rate cells of the methods, then the best peer's and the recogniser's gap."""
     cells = [_mean_std(rates[m]) for m in methods]
-    peers = [m for m in BEST_OF if m in rates]
+    peers = [m for m in BEST_OF if m in rates and not np.isnan(rates[m]).any()]
     if not peers or "CopulaRecognizer" not in rates:
         return [*cells, "", ""]
     best = max(peers, key=lambda m: np.mean(rates[m]))
@@ -607,7 +621,7 @@ def main_curve(methods, factories, datasets, cache):
                 f"| {name} | {size} | {per_class:g} | " + " | ".join(cells) + " |",
                 flush=True,
             )
-            peers = [m for m in BEST_OF if m in rates]
+            peers = [m for m in BEST_OF if m in rates and not np.isnan(rates[m]).any()]
             if peers and "CopulaRecognizer" in rates:
                 best = max(np.mean(rates[m]) for m in peers)
                 diff = 100 * (np.mean(rates["CopulaRecognizer"]) - best)

@@ -104,10 +104,18 @@ def test_recognizer_decision_function_shapes(fitted):
 
 
 def test_recognizer_coef_reproduces_decision(fitted):
-    """coef_ and intercept_ give the decision up to a term common to all classes."""
+    """coef_ and the trees' weighted log-votes give the decision.
+
+    Up to a term common to all classes: ``features @ coef_.T + intercept_``
+    is the linear experts' part, the trees add their pool weight times the
+    logarithm of their vote shares (floored at half a tree's vote).
+    """
     model, X, _ = fitted
+    vote = model.pipeline_[-1]
     features = model.pipeline_[:-1].transform(X)
+    votes = vote.trees_.predict_proba(features)
     linear = features @ model.coef_.T + model.intercept_
+    linear += model.pool_weights_["trees"] * np.log(np.maximum(votes, 0.5 / 200))
     decision = model.decision_function(X)
     np.testing.assert_allclose(
         linear - linear.mean(axis=1, keepdims=True),
@@ -118,14 +126,75 @@ def test_recognizer_coef_reproduces_decision(fitted):
     assert all(a in model.alphas for a in model.alpha_)
 
 
-@pytest.mark.parametrize("experts", [("ridge",), ("template",), ("ridge", "template")])
+def test_recognizer_linear_experts_coef_is_the_whole_decision():
+    """Without the trees, coef_ alone gives the decision (one linear model)."""
+    X, y = _data()
+    model = CopulaRecognizer(experts=("ridge", "template")).fit(X, y)
+    assert model.pool_weights_ == {"linear": 1.0}
+    assert not hasattr(model.pipeline_[-1], "trees_")
+    features = model.pipeline_[:-1].transform(X)
+    linear = features @ model.coef_.T + model.intercept_
+    decision = model.decision_function(X)
+    np.testing.assert_allclose(
+        linear - linear.mean(axis=1, keepdims=True),
+        decision - decision.mean(axis=1, keepdims=True),
+        atol=1e-8 * np.abs(decision).max(),
+    )
+
+
+@pytest.mark.parametrize(
+    "experts",
+    [
+        ("ridge",),
+        ("template",),
+        ("trees",),
+        ("ridge", "template"),
+        ("ridge", "template", "trees"),
+    ],
+)
 def test_recognizer_experts_pool(experts):
-    """Each expert alone and both pooled fit, with one temperature each."""
+    """Each expert alone and pooled fit; a temperature per linear expert."""
     X, y = _data()
     model = CopulaRecognizer(experts=experts).fit(X, y)
-    assert sorted(model.temperatures_) == sorted(experts)
+    linear = [e for e in experts if e != "trees"]
+    assert sorted(model.temperatures_) == sorted(linear)
     assert all(t > 0 for t in model.temperatures_.values())
+    assert sorted(model.pool_weights_) == sorted(
+        (["linear"] if linear else []) + (["trees"] if "trees" in experts else [])
+    )
+    assert all(w > 0 for w in model.pool_weights_.values())
     assert model.predict(X).shape == (len(X),)
+    if "trees" in experts:
+        importances = model.feature_importances_
+        assert importances.shape == model.feature_names_out_.shape
+        np.testing.assert_allclose(importances.sum(), 1.0)
+
+
+def test_pool_weights_favour_the_expert_that_held_out_well():
+    """Least held-out log-loss: a decision of noise gets less weight than a true one."""
+    from skcopula.recognizer import _pool_weights
+
+    rng = np.random.default_rng(0)
+    y = np.repeat(np.arange(3), 30)
+    good = 2.0 * np.eye(3)[y] + rng.normal(scale=0.5, size=(90, 3))
+    noise = rng.normal(size=(90, 3))
+    held = np.ones(90, dtype=bool)
+    weights = _pool_weights({"good": good, "noise": noise}, y, held)
+    assert weights["good"] > 1.0 > 10 * weights["noise"]
+    # Fewer than two held-out motions: the first expert alone.
+    held[1:] = False
+    assert _pool_weights({"good": good, "noise": noise}, y, held) == {
+        "good": 1.0,
+        "noise": 0.0,
+    }
+
+
+def test_recognizer_random_state_makes_fit_repeatable():
+    """The same random_state gives the same trees, hence the same decisions."""
+    X, y = _data()
+    a = CopulaRecognizer(random_state=3).fit(X, y).decision_function(X)
+    b = CopulaRecognizer(random_state=3).fit(X, y).decision_function(X)
+    assert np.array_equal(a, b)
 
 
 def test_recognizer_leave_one_out_distances_match_refits():
@@ -246,6 +315,8 @@ def test_recognizer_not_fitted_raises():
         ({"views": ("lagged", "lagged")}, "views must be a non-empty"),
         ({"experts": ("svm",)}, "experts must be a non-empty"),
         ({"reject_rate": 1.0}, "reject_rate must be None or in"),
+        ({"random_state": -1}, "random_state must be None, a non-negative int"),
+        ({"random_state": "seed"}, "random_state must be None, a non-negative int"),
         ({"alphas": [1.0, -1.0]}, "alphas must be a non-empty sequence of positive"),
         ({"alphas": []}, "alphas must be a non-empty sequence of positive"),
     ],

@@ -34,22 +34,28 @@ marginals (Sklar's theorem splits a distribution into both):
     three time scales, ``d`` of 1/64, 1/16 and 1/4 of the motion (how fast it
     moves, at several scales).
 
-Two experts judge the views. The ridge expert gives every view its own
+Three experts judge the views. The ridge expert gives every view its own
 ridge classifier (one-vs-rest targets, the penalty chosen from ``alphas``
 by the closed-form leave-one-out error, :func:`loo_ridge`) and sums their
 votes; the template expert compares a motion with one template per class,
 the mean of its training motions' features (the paper's eq. 9 carried over
 to the views). Both are calibrated on their leave-one-out decisions and
-pooled. Every part is linear in the features, up to a term common to all
-classes, so the decision is one linear model (``coef_``, named by
-``feature_names_out_``): a weighted sum of rank correlations and quantiles,
-which is how the model is explained.
+pooled; that part is linear in the features, up to a term common to all
+classes (``coef_``, named by ``feature_names_out_``): a weighted sum of
+rank correlations and quantiles. The trees expert, extremely randomised
+trees on the same feature table (QUANT's settings), is what grows with the
+number of training motions; its out-of-bag votes and the linear part's
+leave-one-out decisions weigh the two in the pool (least held-out
+log-loss), and ``feature_importances_`` name the rank correlations and
+quantiles it rests on.
 """
 
+import warnings
+from functools import partial
 from numbers import Integral, Real
 
 import numpy as np
-from scipy.optimize import minimize_scalar
+from scipy.optimize import minimize, minimize_scalar
 from scipy.special import log_softmax, softmax
 from sklearn import get_config
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
@@ -85,7 +91,12 @@ VIEWS = (
     "increments",
 )
 #: The experts that judge the view features, pooled.
-EXPERTS = ("ridge", "template")
+EXPERTS = ("ridge", "template", "trees")
+#: The trees expert: extremely randomised trees with QUANT's settings (many
+#: trees, a tenth of the features tried at every split, entropy), bootstrap
+#: samples for out-of-bag decisions.
+N_TREES = 200
+TREE_MAX_FEATURES = 0.1
 #: Lags of the "lagged" view, fractions of the motion length.
 LAGS = (0.1, 0.25)
 #: Longest re-sampled length of the "autocorrelation" view (frames).
@@ -588,6 +599,32 @@ def _fit_temperature(decision, y_index):
     return float(np.exp(result.x))
 
 
+def _pool_weights(decisions, y_index, held):
+    """Weight of every expert's decision: least log-loss of their weighted sum.
+
+    ``decisions`` maps the experts to their held-out decisions of the
+    training motions ``(n, n_classes)``; the weights (between ``e^-7`` and
+    ``e^7``, fitted on their logarithms) minimise the log-loss of the
+    softmax of the weighted sum on the motions ``held`` (those with a
+    held-out decision), so that an expert that held out badly, or that says
+    what another already says, gets little weight. With fewer than two such
+    motions the first expert alone decides.
+    """
+    names = list(decisions)
+    if held.sum() < 2:
+        return {name: float(i == 0) for i, name in enumerate(names)}
+    parts = [decisions[name][held] for name in names]
+    rows = np.arange(int(held.sum())), y_index[held]
+
+    def log_loss(log_w):
+        pooled = sum(np.exp(w) * d for w, d in zip(log_w, parts, strict=True))
+        return -np.mean(log_softmax(pooled, axis=1)[rows])
+
+    bounds = [(-7.0, 7.0)] * len(names)
+    result = minimize(log_loss, np.zeros(len(names)), method="L-BFGS-B", bounds=bounds)
+    return {name: float(np.exp(w)) for name, w in zip(names, result.x, strict=True)}
+
+
 def _view_weights(F, view_slices):
     """Mean of the features and a weight per column: views of equal mean square.
 
@@ -629,10 +666,13 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
     held out badly has a large temperature and little say.
     """
 
-    def __init__(self, view_slices=None, alphas=DEFAULT_ALPHAS, experts=EXPERTS):
+    def __init__(
+        self, view_slices=None, alphas=DEFAULT_ALPHAS, experts=EXPERTS, random_state=0
+    ):
         self.view_slices = view_slices
         self.alphas = alphas
         self.experts = experts
+        self.random_state = random_state
 
     def _ridge(self, F, Y):
         self.alpha_ = []
@@ -666,6 +706,7 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
     def fit(self, F, y):
         y = np.asarray(y)
         self.n_classes_ = int(y.max()) + 1
+        self.n_features_in_ = F.shape[1]
         Y = -np.ones((len(y), self.n_classes_))
         Y[np.arange(len(y)), y] = 1.0
         # Motions whose class has another motion: the only ones with a
@@ -690,14 +731,48 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
                 t = float(gap) if gap > 0 else 1.0
             self.temperatures_["template"] = t
             loo_parts.append(-loo / t)
-        self.loo_decision_ = sum(loo_parts) / len(loo_parts)
         self.held_out_ = held
+        linear = sum(loo_parts) / len(loo_parts) if loo_parts else 0.0
+        self.pool_weights_ = {"linear": 1.0} if loo_parts else {}
+        if "trees" in self.experts:
+            loo_trees = self._trees(F, y)
+            parts = {"linear": linear} if loo_parts else {}
+            parts["trees"] = loo_trees
+            self.pool_weights_ = _pool_weights(parts, y, held)
+            linear = self.pool_weights_.get("linear", 0.0) * linear
+            linear = linear + self.pool_weights_["trees"] * loo_trees
+        self.loo_decision_ = linear
         if held.sum() >= 2:
             self.temperature_ = _fit_temperature(self.loo_decision_[held], y[held])
         else:
             self.temperature_ = 1.0
         self._linear_part()
         return self
+
+    def _trees(self, F, y):
+        """Fit the trees expert; its out-of-bag log-probabilities."""
+        from sklearn.ensemble import ExtraTreesClassifier
+
+        self.trees_ = ExtraTreesClassifier(
+            n_estimators=N_TREES,
+            max_features=TREE_MAX_FEATURES,
+            criterion="entropy",
+            bootstrap=True,
+            oob_score=True,
+            random_state=self.random_state,
+            n_jobs=1,
+        )
+        with warnings.catch_warnings():  # a motion in every bootstrap sample
+            warnings.simplefilter("ignore", UserWarning)
+            self.trees_.fit(F, y)
+        oob = np.nan_to_num(self.trees_.oob_decision_function_, nan=0.0)
+        # A motion no tree left out has no held-out vote: uniform.
+        oob[oob.sum(axis=1) == 0] = 1.0 / self.n_classes_
+        return self._log_votes(oob)
+
+    def _log_votes(self, proba):
+        """Log of the trees' vote shares, floored at half a tree's vote."""
+        return np.log(np.maximum(proba, 0.5 / N_TREES))
 
     def _linear_part(self):
         """The decision as one linear model, up to a term common to all classes."""
@@ -721,11 +796,15 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
                 )
                 / t
             )
-        self.coef_ = coef / n_experts
-        self.intercept_ = intercept / n_experts
+        weight = self.pool_weights_.get("linear", 0.0)
+        self.coef_ = weight * coef / max(n_experts, 1)
+        self.intercept_ = weight * intercept / max(n_experts, 1)
+        if isinstance(self.coef_, float):  # the trees expert alone
+            self.coef_ = np.zeros((self.n_classes_, self.n_features_in_))
+            self.intercept_ = np.zeros(self.n_classes_)
 
-    def decision_function(self, F):
-        F = np.asarray(F)
+    def _linear_decision(self, F):
+        """The ridge and template experts' pooled decision (before weighting)."""
         parts = []
         if "ridge" in self.temperatures_:
             ridge = F @ self.ridge_coef_.T + self.ridge_intercept_
@@ -735,6 +814,31 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
             distances = _squared_distances(G, self.templates_)
             parts.append(-distances / self.temperatures_["template"])
         return sum(parts) / len(parts)
+
+    def decision_function(self, F, per_motion=False):
+        """Pooled decision; ``per_motion`` runs the linear part row by row.
+
+        The trees' votes of a motion do not depend on the rows predicted
+        with it (every tree's leaf values are summed tree by tree, row by
+        row), so they run a batch at a time; the matrix products of the
+        linear part round by their number of rows, so ``per_motion`` gives
+        every motion the decision it has alone, bit for bit.
+        """
+        F = np.asarray(F)
+        decision = 0.0
+        weight = self.pool_weights_.get("linear", 0.0)
+        if weight:
+            if per_motion:
+                linear = np.concatenate(
+                    [self._linear_decision(F[i : i + 1]) for i in range(len(F))]
+                )
+            else:
+                linear = self._linear_decision(F)
+            decision = weight * linear
+        if "trees" in self.pool_weights_:
+            votes = self._log_votes(self.trees_.predict_proba(F))
+            decision = decision + self.pool_weights_["trees"] * votes
+        return decision
 
     def predict(self, F):
         return np.argmax(self.decision_function(F), axis=1)
@@ -753,7 +857,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     ``n_points`` and 256 frames), marginal quantiles of channels
     and velocities over the whole motion (``"quantiles"``) and per half and
     quarter (``"segments"``), and quantiles of increments at three time
-    scales (``"increments"``). Two experts judge the features:
+    scales (``"increments"``). Three experts judge the features:
 
     * ``"ridge"``: every view trains a ridge classifier whose penalty is
       chosen among ``alphas`` by its closed-form leave-one-out error
@@ -761,12 +865,20 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     * ``"template"``: one template per class, the mean of its training
       motions' features (every view weighted to the same mean squared norm),
       and minus the squared distance to it, as the paper's nearest template.
+    * ``"trees"``: 200 extremely randomised trees on the whole feature
+      table (a tenth of the features tried at every split, entropy, as
+      QUANT; bootstrap samples), the logarithm of their vote shares; its
+      capacity grows with the number of training motions, where the linear
+      experts saturate.
 
-    Each expert's decision is divided by a temperature fitted on its own
-    leave-one-out decisions of the training motions, and the decision is
-    the mean of the two (a log-linear pool): an expert that held out badly
-    gets a large temperature and little say, so the model leans on the
-    templates with two motions per class and on the ridge votes with more.
+    Each linear expert's decision is divided by a temperature fitted on its
+    own leave-one-out decisions of the training motions, and their mean (a
+    log-linear pool) is the linear part: an expert that held out badly gets
+    a large temperature and little say, so it leans on the templates with
+    two motions per class and on the ridge votes with more. The linear part
+    and the trees' votes are then summed with the weights of least log-loss
+    on the held-out decisions (the linear part's leave-one-out, the trees'
+    out-of-bag votes): ``pool_weights_``.
     The defaults were chosen once on a panel of seven public recording sets
     (``docs/recognizer.md`` gives the evidence); everything that depends on
     the data (penalties, temperatures, the resolution of the
@@ -787,8 +899,10 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     views : tuple of str, default=("dependence", "lagged", "autocorrelation", \
 "quantiles", "segments", "increments")
         The views, distinct names among the six above.
-    experts : tuple of str, default=("ridge", "template")
-        The experts pooled, ``"ridge"``, ``"template"`` or both.
+    experts : tuple of str, default=("ridge", "template", "trees")
+        The experts pooled, distinct names among ``"ridge"``,
+        ``"template"`` and ``"trees"``. Without ``"trees"`` the decision is
+        one linear model of the features (``coef_``).
     alphas : sequence of float, default=13 values from 1e-2 to 1e4
         Ridge penalties; each view keeps the one with the least
         leave-one-out error.
@@ -802,6 +916,9 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         ``unknown_label_`` to a rejected motion. The class of a motion that
         is not rejected is that of ``reject_rate=None``. None rejects
         nothing.
+    random_state : int, RandomState instance or None, default=0
+        Seed of the trees expert's bootstrap samples and random splits
+        (ignored without ``"trees"``); the default makes ``fit`` repeatable.
 
     Attributes
     ----------
@@ -829,14 +946,24 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     alpha_ : list of float
         The penalty chosen for each view (empty without the ridge expert).
     temperatures_ : dict
-        Temperature of each expert, fitted on its leave-one-out decisions.
+        Temperature of each linear expert (ridge, template), fitted on its
+        leave-one-out decisions.
+    pool_weights_ : dict
+        Weight of the linear part (``"linear"``) and of the trees' log-votes
+        (``"trees"``) in the decision, fitted on their held-out decisions.
     coef_ : ndarray of shape (n_classes, n_features_out)
-        The pooled decision as one linear model of the features:
-        ``features @ coef_.T + intercept_`` differs from
+        The linear part of the decision as one linear model of the features,
+        its pool weight included: ``features @ coef_.T + intercept_ +
+        pool_weights_["trees"] * log(votes)`` (``votes`` the trees' vote
+        shares, floored at half a tree's vote) differs from
         ``decision_function`` only by a term that is the same for every
-        class, so it gives the same predictions and probabilities. Large
-        entries name the rank correlations and quantiles a class rests on.
+        class; without the trees expert ``coef_`` alone gives the same
+        predictions and probabilities. Large entries name the rank
+        correlations and quantiles a class rests on.
     intercept_ : ndarray of shape (n_classes,)
+    feature_importances_ : ndarray of shape (n_features_out,)
+        The trees' impurity-based importance of every feature (named by
+        ``feature_names_out_``), with the trees expert.
     temperature_ : float
         Softmax temperature of ``predict_proba``, fitted on the pooled
         leave-one-out decisions.
@@ -854,8 +981,9 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     Notes
     -----
     One training motion per class: no motion has a held-out decision, so
-    the ridge temperature is 1 (its targets are +-1) and the template
-    temperature is the median squared distance between templates.
+    the ridge temperature is 1 (its targets are +-1), the template
+    temperature is the median squared distance between templates, and the
+    trees' pool weight is 0 (no held-out vote to weigh them by).
 
     The features are computed in batches of at most 256 motions and about
     16 MiB of working memory. ``predict``, ``decision_function``,
@@ -896,6 +1024,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         experts=EXPERTS,
         alphas=DEFAULT_ALPHAS,
         reject_rate=None,
+        random_state=0,
     ):
         self.n_points = n_points
         self.cutoff = cutoff
@@ -903,6 +1032,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         self.experts = experts
         self.alphas = alphas
         self.reject_rate = reject_rate
+        self.random_state = random_state
 
     @staticmethod
     def _names(value, allowed, name):
@@ -946,6 +1076,16 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
             not isinstance(r, Real) or isinstance(r, bool) or not 0.0 <= r < 1.0
         ):
             raise ValueError(f"reject_rate must be None or in [0, 1); got {r!r}.")
+        rs = self.random_state
+        if not (
+            rs is None
+            or isinstance(rs, np.random.RandomState)
+            or (isinstance(rs, Integral) and not isinstance(rs, bool) and rs >= 0)
+        ):
+            raise ValueError(
+                "random_state must be None, a non-negative int or a "
+                f"numpy.random.RandomState; got {rs!r}."
+            )
         return views, experts, tuple(alphas.tolist())
 
     def fit(self, X, y):
@@ -983,7 +1123,10 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         )
         F = copula_views.fit_transform(motions)
         vote = _PooledVote(
-            view_slices=copula_views.view_slices_, alphas=alphas, experts=experts
+            view_slices=copula_views.view_slices_,
+            alphas=alphas,
+            experts=experts,
+            random_state=self.random_state,
         )
         vote.fit(F, y_index)
         self.pipeline_ = Pipeline([("views", copula_views), ("vote", vote)])
@@ -993,6 +1136,9 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         self.view_slices_ = list(copula_views.view_slices_)
         self.alpha_ = list(getattr(vote, "alpha_", []))
         self.temperatures_ = dict(vote.temperatures_)
+        self.pool_weights_ = dict(vote.pool_weights_)
+        if hasattr(vote, "trees_"):
+            self.feature_importances_ = vote.trees_.feature_importances_
         self.coef_ = vote.coef_
         self.intercept_ = vote.intercept_
         self.temperature_ = vote.temperature_
@@ -1066,7 +1212,8 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     def _decision(self, X):
         """Pooled decisions ``(n, n_classes)``, batch by batch, motion by motion."""
         check_is_fitted(self, "pipeline_")
-        return self._batched(X, self.pipeline_["vote"].decision_function, True)
+        vote = self.pipeline_["vote"]
+        return self._batched(X, partial(vote.decision_function, per_motion=True), False)
 
     def decision_function(self, X):
         """Pooled decision of the experts, one column per class.
@@ -1268,9 +1415,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         def score(F):
             # The decisions as _decision computes them (motion by motion);
             # the distances a batch at a time (matrix products).
-            decision = np.concatenate(
-                [vote.decision_function(F[i : i + 1]) for i in range(len(F))]
-            )
+            decision = vote.decision_function(F, per_motion=True)
             distances = _SharedCovariance.distances_of(
                 state["model"], self._standardised(F)
             )
