@@ -125,16 +125,18 @@ AEON_PEERS = {
     "quant": ("aeon.classification.interval_based", "QUANTClassifier"),
 }
 #: Shortest length a peer takes (shorter motions are linearly re-sampled up
-#: to it): MiniRocket's dilations need 9 frames.
-AEON_MIN_LENGTH = {"minirocket": 9, "multirocket-hydra": 9, "quant": 1}
+#: to it): MiniRocket's dilations need 9 frames, MultiRocket's 9 first
+#: differences 10 (at 9 frames aeon 1.6 raises a broadcasting error).
+AEON_MIN_LENGTH = {"minirocket": 9, "multirocket-hydra": 10, "quant": 1}
 
 
 class AeonOnMotions(ClassifierMixin, BaseEstimator):
     """An aeon classifier on motions linearly re-sampled to one length.
 
     ``length="median"`` is the median training length; an int is that
-    length. Either is raised to the peer's shortest (9 frames for the
-    convolution peers: PenDigits' 8-point motions are re-sampled to 9).
+    length. Either is raised to the peer's shortest (9 frames for
+    MiniRocket, 10 for MultiRocket-Hydra: PenDigits' 8-point motions are
+    re-sampled up to them).
     aeon wants channel-major ``(n, m, T)`` arrays; every peer runs with
     ``n_jobs=1``.
     """
@@ -356,6 +358,9 @@ class ResultCache:
     def put(self, dataset, split, method, result):
         if self.path is None or method not in PEERS:
             return
+        # Another run may have added results since: keep them too.
+        if self.path.exists():
+            self.data = {**json.loads(self.path.read_text()), **self.data}
         self.data[self._key(dataset, split, method)] = result
         self.path.parent.mkdir(parents=True, exist_ok=True)
         tmp = self.path.with_suffix(".tmp")
@@ -525,7 +530,7 @@ def main_default(methods, factories, datasets, cache):
         "Default split (the .ts files' own TRAIN and TEST), accuracy in %; the "
         "peers see motions linearly re-sampled to the median training length "
         "(MiniRocket @64: to 64 frames; PenDigits' 8 frames go up to 9 for "
-        "MiniRocket and MultiRocket-Hydra); HIVE-COTE 2: published figures "
+        "MiniRocket, 10 for MultiRocket-Hydra); HIVE-COTE 2: published figures "
         "(Middlehurst et al. 2021), not run here\n"
     )
     header = " | ".join(methods)
@@ -589,11 +594,11 @@ def _curve_splits(y, fraction, repeats=CURVE_REPEATS):
     ]
 
 
-def main_curve(methods, factories, datasets, cache):
+def main_curve(methods, factories, datasets, cache, repeats=CURVE_REPEATS):
     """Learning curve: 1/10, 1/4, 1/2 of the pooled motions, then the default split."""
     print(
         f"Learning curve: a stratified 1/10, 1/4 and 1/2 of the pooled motions "
-        f"trains, the rest tests ({CURVE_REPEATS} seeded repeats, mean ± std, "
+        f"trains, the rest tests ({repeats} seeded repeats, mean ± std, "
         "ddof=1), then the archive's default split (one split); accuracy in %, "
         "peers as in --protocol default\n"
     )
@@ -609,7 +614,9 @@ def main_curve(methods, factories, datasets, cache):
             print(f"| {name} | (recordings not found, skipped) |")
             continue
         X, y = data[:2]
-        sizes = [(f"1/{round(1 / f)}", _curve_splits(y, f)) for f in CURVE_FRACTIONS]
+        sizes = [
+            (f"1/{round(1 / f)}", _curve_splits(y, f, repeats)) for f in CURVE_FRACTIONS
+        ]
         split = default_split(name, len(y))
         if split is not None:
             sizes.append(("default", [("default", *split)]))
@@ -677,6 +684,12 @@ def main(argv=None):
     )
     parser.add_argument("--folds", type=int, default=None, help="10 (3 for --ablation)")
     parser.add_argument(
+        "--repeats",
+        type=int,
+        default=CURVE_REPEATS,
+        help="seeded repeats of every learning-curve size (5)",
+    )
+    parser.add_argument(
         "--cache",
         default=None,
         help="JSON file keeping the aeon peers' results between runs (none by default)",
@@ -708,7 +721,7 @@ def main(argv=None):
     else:
         datasets = args.datasets.split(",")
     if mode == "curve":
-        return main_curve(methods, factories, datasets, cache)
+        return main_curve(methods, factories, datasets, cache, args.repeats)
     if mode == "default":
         return main_default(methods, factories, datasets, cache)
     return main_tenth(methods, factories, datasets, args.folds or 10, cache)
