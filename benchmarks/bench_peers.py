@@ -3,28 +3,48 @@
 Run (one run, one table)::
 
     python benchmarks/bench_peers.py [--datasets vmg30,natops,...] [--methods ...]
-                                     [--folds 10]
+                                     [--folds 10] [--cache FILE]
+    python benchmarks/bench_peers.py --protocol default   # the archive's split
+    python benchmarks/bench_peers.py --learning-curve     # 1/10, 1/4, 1/2, default
     python benchmarks/bench_peers.py --scale     # memory and cost of fit
 
-Protocols: ``tenth`` (the paper's: :class:`~skcopula.InvertedStratifiedKFold`
-with 10 parts per class, one part trains and nine test, each part in turn,
-unshuffled) on the seven development-panel sets of ``../shared/data`` (see
+Protocols: ``tenth`` (the default; the paper's:
+:class:`~skcopula.InvertedStratifiedKFold` with 10 parts per class, one
+part trains and nine test, each part in turn, unshuffled) on the eight
+development-panel sets of ``../shared/data`` (see
 ``benchmarks/_peer_data.py``; a set that is absent is skipped) and on the
 generated data with one subject (``synthetic``: 23 classes x 10 trials, one
 training motion per class); ``loso`` (leave one subject out,
 :class:`~sklearn.model_selection.LeaveOneGroupOut`) on the generated data
-with four subjects (``synthetic-subjects``).
+with four subjects (``synthetic-subjects``). ``--protocol default`` is the
+``.ts`` files' own ``TRAIN``/``TEST`` split of the seven UEA panel sets (the
+protocol of every published figure on them; VMG30 has none and is skipped),
+one table with HIVE-COTE 2's published figure as a reference column where
+one exists (:data:`HC2_DEFAULT`, not run here). ``--learning-curve`` trains
+on a stratified 1/10, 1/4 and 1/2 of the pooled motions of every panel set
+(``--repeats`` seeded repeats, 5 by default; the rest tests), then on the
+default split.
 
 Methods: the paper's EC (``LowPassResampler()`` + ``CopulaTemplateClassifier()``,
 every frame filtered), :class:`~skcopula.recognizer.CopulaRecognizer` with
 its defaults, the paper's baselines TC, GMM and HMM of the method registry at
 the paper's 15 re-sampled points (fixed in advance), 1-NN Euclidean on
 motions linearly re-sampled to 64 frames and z-normalised per channel, and
-MiniRocket (aeon's ``MiniRocketClassifier``, ``n_jobs=1``, on motions
-linearly re-sampled to the median training length; skipped with a note when
-aeon does not import; its numba kernels are compiled on a tiny warm-up fit
-before the clock starts). Every fold runs every method in turn, so that the
-load of the machine falls on all of them alike.
+aeon's peers (the ``peers`` extra; MultiRocket-Hydra also needs ``torch``;
+a peer whose package does not import is skipped with a note):
+``MiniRocket`` (``MiniRocketClassifier``) on motions linearly re-sampled to
+the median training length, ``MiniRocket @64`` (re-sampled to 64 frames:
+its cheaper configuration on long motions), ``MultiRocket-Hydra``
+(``MultiRocketHydraClassifier``) and ``QUANT`` (``QUANTClassifier``) at the
+median training length, every one with ``n_jobs=1``. Motions shorter than
+a peer takes are re-sampled up (PenDigits' 8 frames to 9 for MiniRocket, 10
+for MultiRocket-Hydra). Their numba kernels are compiled on a tiny warm-up
+fit before the clock starts. Every fold runs every method in turn, so that
+the load of the machine falls on all of them alike. A peer that raises on
+a set is reported as failing there. ``--cache FILE`` keeps the peers'
+results (a JSON file keyed by set, split, peer and aeon version) so that a
+second run re-fits only skcopula's models; the peers' seconds are then
+those of the run that measured them.
 
 ``--methods`` also takes any method of the registry
 (:func:`skcopula.experiments.registry.available_methods`) by name, built by
@@ -38,10 +58,13 @@ row says it: ``EC-trend @64``, ``EC @all``. For example
 
 The table gives per dataset and method the mean recognition rate and its
 standard deviation (``ddof=1``) over the folds and the total fit + predict
-seconds (every method on one thread: the script sets ``OMP_NUM_THREADS``,
-``OPENBLAS_NUM_THREADS``, ``MKL_NUM_THREADS`` and ``NUMBA_NUM_THREADS`` to 1
-unless they are set); then per method the mean rate over the panel sets, the seconds
-summed over them, and the ratio of those seconds to MiniRocket's.
+seconds, wall clock and the process's CPU time (every method on one
+thread: the script sets ``OMP_NUM_THREADS``, ``OPENBLAS_NUM_THREADS``,
+``MKL_NUM_THREADS`` and ``NUMBA_NUM_THREADS`` to 1 unless they are set);
+then per method the mean rate over the panel sets, the seconds summed over
+them, and the ratio of its CPU seconds to MiniRocket's: to the faster of
+its two configurations if that one's panel mean is within a point of the
+other's, else to the more accurate one.
 
 ``--ablation`` prints the table that chose the defaults of
 :class:`~skcopula.recognizer.CopulaRecognizer`: the recognition rate of the
@@ -734,6 +757,7 @@ ABLATION = {
         f"without {view}": {"views": tuple(v for v in VIEWS if v != view)}
         for view in VIEWS
     },
+    "without trees (linear experts)": {"experts": ("ridge", "template")},
     "ridge expert only": {"experts": ("ridge",)},
     "template expert only": {"experts": ("template",)},
     "n_points=32": {"n_points": 32},
