@@ -11,7 +11,13 @@ from sklearn.linear_model import Ridge, RidgeCV
 from sklearn.model_selection import cross_val_score
 
 from skcopula.model_selection import InvertedStratifiedKFold
-from skcopula.recognizer import VIEWS, CopulaRecognizer, loo_ridge, serial_lags
+from skcopula.recognizer import (
+    EXPERTS,
+    VIEWS,
+    CopulaRecognizer,
+    loo_ridge,
+    serial_lags,
+)
 
 
 def _motion(rng, k, n_frames, n_channels=3, noise=0.1):
@@ -103,14 +109,21 @@ def test_recognizer_decision_function_shapes(fitted):
     assert np.all(binary.classes_[(scores > 0).astype(int)] == binary.predict(X))
 
 
-def test_recognizer_coef_reproduces_decision(fitted):
+@pytest.fixture(scope="module")
+def fitted_with_trees():
+    X, y = _data(per_class=10, lengths=(40, 60))
+    return CopulaRecognizer().fit(X, y), X, y
+
+
+def test_recognizer_coef_reproduces_decision(fitted_with_trees):
     """coef_ and the trees' weighted log-votes give the decision.
 
     Up to a term common to all classes: ``features @ coef_.T + intercept_``
     is the linear experts' part, the trees add their pool weight times the
     logarithm of their vote shares (floored at half a tree's vote).
     """
-    model, X, _ = fitted
+    model, X, _ = fitted_with_trees
+    assert set(model.pool_weights_) == {"linear", "trees"}
     vote = model.pipeline_[-1]
     features = model.pipeline_[:-1].transform(X)
     votes = vote.trees_.predict_proba(features)
@@ -126,12 +139,20 @@ def test_recognizer_coef_reproduces_decision(fitted):
     assert all(a in model.alphas for a in model.alpha_)
 
 
-def test_recognizer_linear_experts_coef_is_the_whole_decision():
-    """Without the trees, coef_ alone gives the decision (one linear model)."""
-    X, y = _data()
-    model = CopulaRecognizer(experts=("ridge", "template")).fit(X, y)
+@pytest.mark.parametrize(
+    ("experts", "per_class"), [(("ridge", "template"), 10), (EXPERTS, 9)]
+)
+def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class):
+    """Without the trees, coef_ alone gives the decision (one linear model).
+
+    The trees stay out when asked to and when a class has fewer than 10
+    training motions.
+    """
+    X, y = _data(per_class=per_class, lengths=(40, 60))
+    model = CopulaRecognizer(experts=experts).fit(X, y)
     assert model.pool_weights_ == {"linear": 1.0}
     assert not hasattr(model.pipeline_[-1], "trees_")
+    assert not hasattr(model, "feature_importances_")
     features = model.pipeline_[:-1].transform(X)
     linear = features @ model.coef_.T + model.intercept_
     decision = model.decision_function(X)
@@ -154,7 +175,7 @@ def test_recognizer_linear_experts_coef_is_the_whole_decision():
 )
 def test_recognizer_experts_pool(experts):
     """Each expert alone and pooled fit; a temperature per linear expert."""
-    X, y = _data()
+    X, y = _data(per_class=10, lengths=(40, 60))
     model = CopulaRecognizer(experts=experts).fit(X, y)
     linear = [e for e in experts if e != "trees"]
     assert sorted(model.temperatures_) == sorted(linear)
@@ -191,7 +212,7 @@ def test_pool_weights_favour_the_expert_that_held_out_well():
 
 def test_recognizer_random_state_makes_fit_repeatable():
     """The same random_state gives the same trees, hence the same decisions."""
-    X, y = _data()
+    X, y = _data(per_class=10, lengths=(40, 60))
     a = CopulaRecognizer(random_state=3).fit(X, y).decision_function(X)
     b = CopulaRecognizer(random_state=3).fit(X, y).decision_function(X)
     assert np.array_equal(a, b)

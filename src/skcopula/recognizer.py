@@ -97,6 +97,11 @@ EXPERTS = ("ridge", "template", "trees")
 #: samples for out-of-bag decisions.
 N_TREES = 200
 TREE_MAX_FEATURES = 0.1
+#: Training motions every class needs for the trees expert to join the pool
+#: (with fewer, their out-of-bag votes are too few to weigh them by, and at
+#: the paper's 1/10 protocol, 2 to 7 motions per class, they added 0.5
+#: points at 7 times the cost).
+TREES_MIN_PER_CLASS = 10
 #: Lags of the "lagged" view, fractions of the motion length.
 LAGS = (0.1, 0.25)
 #: Longest re-sampled length of the "autocorrelation" view (frames).
@@ -734,7 +739,10 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         self.held_out_ = held
         linear = sum(loo_parts) / len(loo_parts) if loo_parts else 0.0
         self.pool_weights_ = {"linear": 1.0} if loo_parts else {}
-        if "trees" in self.experts:
+        counts = np.bincount(y, minlength=self.n_classes_)
+        if "trees" in self.experts and (
+            not loo_parts or counts.min() >= TREES_MIN_PER_CLASS
+        ):
             loo_trees = self._trees(F, y)
             parts = {"linear": linear} if loo_parts else {}
             parts["trees"] = loo_trees
@@ -869,7 +877,8 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
       table (a tenth of the features tried at every split, entropy, as
       QUANT; bootstrap samples), the logarithm of their vote shares; its
       capacity grows with the number of training motions, where the linear
-      experts saturate.
+      experts saturate. Beside a linear expert it joins only when every
+      class has at least 10 training motions.
 
     Each linear expert's decision is divided by a temperature fitted on its
     own leave-one-out decisions of the training motions, and their mean (a
@@ -901,8 +910,9 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         The views, distinct names among the six above.
     experts : tuple of str, default=("ridge", "template", "trees")
         The experts pooled, distinct names among ``"ridge"``,
-        ``"template"`` and ``"trees"``. Without ``"trees"`` the decision is
-        one linear model of the features (``coef_``).
+        ``"template"`` and ``"trees"``. Without ``"trees"``, or with a
+        class of fewer than 10 training motions beside a linear expert,
+        the decision is one linear model of the features (``coef_``).
     alphas : sequence of float, default=13 values from 1e-2 to 1e4
         Ridge penalties; each view keeps the one with the least
         leave-one-out error.
@@ -963,7 +973,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     intercept_ : ndarray of shape (n_classes,)
     feature_importances_ : ndarray of shape (n_features_out,)
         The trees' impurity-based importance of every feature (named by
-        ``feature_names_out_``), with the trees expert.
+        ``feature_names_out_``), when the trees expert is in the pool.
     temperature_ : float
         Softmax temperature of ``predict_proba``, fitted on the pooled
         leave-one-out decisions.
@@ -983,7 +993,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     One training motion per class: no motion has a held-out decision, so
     the ridge temperature is 1 (its targets are +-1), the template
     temperature is the median squared distance between templates, and the
-    trees' pool weight is 0 (no held-out vote to weigh them by).
+    trees do not join (fewer than 10 motions per class).
 
     The features are computed in batches of at most 256 motions and about
     16 MiB of working memory. ``predict``, ``decision_function``,
