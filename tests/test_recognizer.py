@@ -140,12 +140,12 @@ def test_recognizer_coef_reproduces_decision(fitted_with_trees):
 
 
 @pytest.mark.parametrize(
-    ("experts", "per_class"), [(("ridge", "template"), 10), (EXPERTS, 9)]
+    ("experts", "per_class"), [(("ridge", "template"), 10), (EXPERTS, 4)]
 )
 def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class):
     """Without the trees, coef_ alone gives the decision (one linear model).
 
-    The trees stay out when asked to and when a class has fewer than 10
+    The trees stay out when asked to and when a class has fewer than 5
     training motions.
     """
     X, y = _data(per_class=per_class, lengths=(40, 60))

@@ -98,10 +98,10 @@ EXPERTS = ("ridge", "template", "trees")
 N_TREES = 200
 TREE_MAX_FEATURES = 0.1
 #: Training motions every class needs for the trees expert to join the pool
-#: (with fewer, their out-of-bag votes are too few to weigh them by, and at
-#: the paper's 1/10 protocol, 2 to 7 motions per class, they added 0.5
-#: points at 7 times the cost).
-TREES_MIN_PER_CLASS = 10
+#: beside a linear expert (with 2 or 3 a class, the trees changed the rate
+#: of two of three panel sets by less than half a point, at 5 to 15 times
+#: the linear experts' cost).
+TREES_MIN_PER_CLASS = 5
 #: Lags of the "lagged" view, fractions of the motion length.
 LAGS = (0.1, 0.25)
 #: Longest re-sampled length of the "autocorrelation" view (frames).
@@ -878,7 +878,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
       QUANT; bootstrap samples), the logarithm of their vote shares; its
       capacity grows with the number of training motions, where the linear
       experts saturate. Beside a linear expert it joins only when every
-      class has at least 10 training motions.
+      class has at least 5 training motions.
 
     Each linear expert's decision is divided by a temperature fitted on its
     own leave-one-out decisions of the training motions, and their mean (a
@@ -911,7 +911,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     experts : tuple of str, default=("ridge", "template", "trees")
         The experts pooled, distinct names among ``"ridge"``,
         ``"template"`` and ``"trees"``. Without ``"trees"``, or with a
-        class of fewer than 10 training motions beside a linear expert,
+        class of fewer than 5 training motions beside a linear expert,
         the decision is one linear model of the features (``coef_``).
     alphas : sequence of float, default=13 values from 1e-2 to 1e4
         Ridge penalties; each view keeps the one with the least
@@ -993,7 +993,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     One training motion per class: no motion has a held-out decision, so
     the ridge temperature is 1 (its targets are +-1), the template
     temperature is the median squared distance between templates, and the
-    trees do not join (fewer than 10 motions per class).
+    trees do not join (fewer than 5 motions per class).
 
     The features are computed in batches of at most 256 motions and about
     16 MiB of working memory. ``predict``, ``decision_function``,
