@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Build the documentation site; every Sphinx warning is an error, and the
-# built site must load nothing from the network (docs/check_offline.py).
+# build reads no inventory from the network and the built site loads
+# nothing from it (docs/check_offline.py).
 #
 #   docs/build.sh            incremental build into docs/_build/html
 #   docs/build.sh --clean    remove generated pages and the gallery first
@@ -12,4 +13,4 @@ if [[ "${1:-}" == "--clean" ]]; then
 fi
 export MPLBACKEND=Agg
 python -m sphinx -W --keep-going -b html -j 1 . _build/html
-python check_offline.py _build/html
+python check_offline.py _build/html --conf conf.py

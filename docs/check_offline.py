@@ -2,7 +2,12 @@
 
 Usage::
 
-    python docs/check_offline.py docs/_build/html
+    python docs/check_offline.py docs/_build/html [--conf docs/conf.py]
+
+With ``--conf``, the Sphinx configuration is read first and every
+intersphinx inventory it names must be a file on this machine: an inventory
+given as a URL (or as ``None``, which means "download objects.inv from the
+target") would make the build itself touch the network.
 
 Every page (``*.html``) and stylesheet (``*.css``) under the directory is
 read. A *load* is what a browser fetches by itself to show a page: the
@@ -259,6 +264,54 @@ def check_site(root):
     return problems, len(files)
 
 
+def remote_inventories(mapping, root="."):
+    """The intersphinx inventories of ``mapping`` that are not local files.
+
+    Parameters
+    ----------
+    mapping : dict
+        Sphinx's ``intersphinx_mapping``: name -> ``(target URL, inventory)``,
+        where the inventory is a path, a URL, ``None`` or a tuple of those.
+    root : str or Path, default="."
+        The directory relative paths are read from (the docs directory).
+
+    Returns
+    -------
+    list of str
+        One line per inventory that would be downloaded or is missing.
+
+    Examples
+    --------
+    >>> remote_inventories({"numpy": ("https://numpy.org/doc/stable/", None)})
+    ['intersphinx numpy: inventory None (downloaded from the target)']
+    >>> remote_inventories({"x": ("https://x.org/", "https://x.org/objects.inv")})
+    ['intersphinx x: inventory https://x.org/objects.inv (remote)']
+    """
+    problems = []
+    for name, (_target, inventories) in mapping.items():
+        if not isinstance(inventories, tuple):
+            inventories = (inventories,)
+        for inventory in inventories:
+            if inventory is None:
+                problems.append(
+                    f"intersphinx {name}: inventory None (downloaded from the target)"
+                )
+            elif is_remote(str(inventory)):
+                problems.append(f"intersphinx {name}: inventory {inventory} (remote)")
+            elif not (Path(root) / inventory).is_file():
+                problems.append(f"intersphinx {name}: inventory {inventory} (missing)")
+    return problems
+
+
+def _conf_inventories(conf):
+    import runpy
+
+    namespace = runpy.run_path(str(conf))
+    return remote_inventories(
+        namespace.get("intersphinx_mapping", {}), Path(conf).parent
+    )
+
+
 def main(argv=None):
     """Check the site named on the command line; the exit status says the result.
 
@@ -277,14 +330,27 @@ def main(argv=None):
     >>> main(["/nonexistent-site"])
     2
     """
-    argv = sys.argv[1:] if argv is None else argv
+    argv = list(sys.argv[1:] if argv is None else argv)
+    conf = None
+    if "--conf" in argv:
+        at = argv.index("--conf")
+        conf = argv[at + 1] if at + 1 < len(argv) else None
+        del argv[at : at + 2]
+        if conf is None or not Path(conf).is_file():
+            print("--conf needs the path of a Sphinx conf.py", file=sys.stderr)
+            return 2
     if len(argv) != 1 or not Path(argv[0]).is_dir():
-        print("usage: python docs/check_offline.py BUILT_HTML_DIR", file=sys.stderr)
+        print(
+            "usage: python docs/check_offline.py BUILT_HTML_DIR [--conf CONF_PY]",
+            file=sys.stderr,
+        )
         return 2
     if not any(Path(argv[0]).glob("*.html")):
         print(f"{argv[0]} holds no HTML page", file=sys.stderr)
         return 2
     problems, n_files = check_site(argv[0])
+    if conf is not None:
+        problems = _conf_inventories(conf) + problems
     for problem in problems:
         print(problem, file=sys.stderr)
     if problems:
@@ -294,7 +360,11 @@ def main(argv=None):
             file=sys.stderr,
         )
         return 1
-    print(f"offline check: {n_files} pages and stylesheets load nothing remote")
+    inventories = ", intersphinx inventories are local files" if conf else ""
+    print(
+        f"offline check: {n_files} pages and stylesheets load nothing remote"
+        + inventories
+    )
     return 0
 
 

@@ -1,12 +1,16 @@
 """Sphinx configuration of the skcopula documentation.
 
-Build with ``docs/build.sh`` (warnings are errors). The site is offline:
-no intersphinx, every reference resolves inside the project, and the built
-pages load no remote script, stylesheet or font (MathJax is bundled by
-``sphinx-mathjax-offline``; ``docs/check_offline.py``, run by
-``docs/build.sh``, fails the build otherwise).
+Build with ``docs/build.sh`` (warnings are errors, ``nitpicky``: every
+reference to a name must resolve). The build is offline: the intersphinx
+inventories of scikit-learn, NumPy, SciPy and pandas are files in
+``docs/inventories`` (written by ``docs/inventories/make_inventories.py``,
+which says how), and the built pages load no remote script, stylesheet or
+font (MathJax is bundled by ``sphinx-mathjax-offline``).
+``docs/check_offline.py``, run by ``docs/build.sh``, fails the build when an
+inventory is a URL or a page loads anything from the network.
 """
 
+import inspect
 import os
 import re
 from pathlib import Path
@@ -28,6 +32,7 @@ extensions = [
     # Copies MathJax 3 into _static/mathjax: equations render without network.
     "sphinx-mathjax-offline",
     "sphinx.ext.viewcode",
+    "sphinx.ext.intersphinx",
     "numpydoc",
     "sphinx_gallery.gen_gallery",
     "myst_parser",
@@ -47,6 +52,9 @@ exclude_patterns = [
     "_static/results/**",
 ]
 templates_path = ["_templates"]
+# Every cross-reference must resolve: the package's own names to their API
+# pages, the four projects below through their inventories.
+nitpicky = True
 default_role = "literal"
 pygments_style = "sphinx"
 
@@ -92,6 +100,31 @@ numpydoc_xref_aliases = {
 }
 # Only the aliases above become links; other words of a type stay text.
 numpydoc_xref_ignore = "all"
+
+# -- intersphinx (offline) -------------------------------------------------
+# Links go to each project's stable documentation; the inventories are read
+# from the repository, never downloaded (docs/check_offline.py checks this).
+INVENTORIES = DOCS / "inventories"
+intersphinx_mapping = {
+    "sklearn": ("https://scikit-learn.org/stable/", str(INVENTORIES / "sklearn.inv")),
+    "numpy": ("https://numpy.org/doc/stable/", str(INVENTORIES / "numpy.inv")),
+    "scipy": (
+        "https://docs.scipy.org/doc/scipy/",
+        str(INVENTORIES / "scipy.inv"),
+    ),
+    "pandas": (
+        "https://pandas.pydata.org/docs/",
+        str(INVENTORIES / "pandas.inv"),
+    ),
+}
+intersphinx_timeout = 1
+# Projects without an inventory in docs/inventories: their names stay plain
+# text (the package's own names and the four projects above must resolve).
+nitpick_ignore_regex = [
+    ("py:.*", r"(hmmlearn|joblib|aeon|tslearn|pyriemann|skops|dask|pooch)(\..*)?"),
+    ("py:mod", r"(tracemalloc|pickle|zipfile|csv|pathlib)"),
+]
+intersphinx_disabled_reftypes = ["std:doc"]
 
 # -- Math ---------------------------------------------------------------------
 # The bundled MathJax (a path under _static, never a URL; the extension above
@@ -231,7 +264,100 @@ def _skip_member(app, what, name, obj, skip, options):
     return skip
 
 
+def _own_object(dotted):
+    """The object that the dotted ``skcopula...`` name names, or None."""
+    import importlib
+
+    parts = dotted.split(".")
+    for cut in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:cut]))
+        except ImportError:
+            continue
+        try:
+            for attr in parts[cut:]:
+                obj = getattr(obj, attr)
+        except AttributeError:
+            return None
+        return obj
+    return None
+
+
+_DOCUMENTED = {}
+
+
+def _documented_names(env):
+    """``id(object) -> documented name`` for the package's documented names.
+
+    Filled once per build process, when the first reference is resolved (all
+    pages have been read by then); kept out of ``env``, which is pickled.
+    """
+    if not _DOCUMENTED:
+        for name in sorted(env.get_domain("py").objects, key=len):
+            if name.startswith("skcopula."):
+                obj = _own_object(name)
+                if obj is not None:
+                    _DOCUMENTED.setdefault(id(obj), name)
+    return _DOCUMENTED
+
+
+def _resolve_own_names(app, env, node, contnode):
+    """Resolve a reference to one of the package's names by what it imports.
+
+    Docstrings name an object where it is imported from
+    (``skcopula.CopulaRecognizer``) or by its short name inside its own
+    module (``spearman_matrix`` in ``skcopula.dependence``); the API page
+    documents it once, under the module that defines it. The reference goes
+    to that page when the name imports to the documented object; a name that
+    imports to nothing documented stays a warning (``nitpicky``), and so
+    does a short name that two documented names end in.
+    """
+    if node.get("refdomain") != "py":
+        return None
+    target = node.get("reftarget", "").lstrip("~.")
+    module = node.get("py:module") or ""
+    candidates = [target]
+    parts = module.split(".")
+    candidates += [
+        ".".join(parts[:cut] + [target]) for cut in range(len(parts), 0, -1)
+    ]
+    candidates.append(f"skcopula.{target}")
+    documented = _documented_names(env)
+    for candidate in candidates:
+        if not candidate.startswith("skcopula"):
+            continue
+        obj = _own_object(candidate)
+        if obj is None:
+            continue
+        if inspect.ismodule(obj):
+            # A module is a section of the API page.
+            return env.get_domain("std").resolve_xref(
+                env,
+                node["refdoc"],
+                app.builder,
+                "ref",
+                "api-" + obj.__name__.replace(".", "-"),
+                node,
+                contnode,
+            )
+        name = documented.get(id(obj))
+        if name is not None:
+            return env.get_domain("py").resolve_xref(
+                env, node["refdoc"], app.builder, "obj", name, node, contnode
+            )
+    # A short name without a module around it (the summaries of the API
+    # page's tables): the one documented name of the package ending in it.
+    if "." not in target:
+        names = {n for n in documented.values() if n.rsplit(".", 1)[-1] == target}
+        if len(names) == 1:
+            return env.get_domain("py").resolve_xref(
+                env, node["refdoc"], app.builder, "obj", names.pop(), node, contnode
+            )
+    return None
+
+
 def setup(app):
+    app.connect("missing-reference", _resolve_own_names)
     app.connect("source-read", _optional_pages)
     app.connect("env-get-outdated", _always_reread_optional)
     app.connect("autodoc-skip-member", _skip_member)
