@@ -318,9 +318,7 @@ def _resolve_own_names(app, env, node, contnode):
     module = node.get("py:module") or ""
     candidates = [target]
     parts = module.split(".")
-    candidates += [
-        ".".join(parts[:cut] + [target]) for cut in range(len(parts), 0, -1)
-    ]
+    candidates += [".".join(parts[:cut] + [target]) for cut in range(len(parts), 0, -1)]
     candidates.append(f"skcopula.{target}")
     documented = _documented_names(env)
     for candidate in candidates:

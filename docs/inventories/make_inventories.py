@@ -78,9 +78,7 @@ def _objects(module_names, page, with_members=True):
             if module_name == "sklearn" and name == "clone":
                 continue
             if inspect.isclass(obj):
-                role = (
-                    "py:exception" if issubclass(obj, BaseException) else "py:class"
-                )
+                role = "py:exception" if issubclass(obj, BaseException) else "py:class"
             elif callable(obj):
                 role = "py:function"
             else:
