@@ -339,6 +339,13 @@ def _resolve_own_names(app, env, node, contnode):
                 contnode,
             )
         name = documented.get(id(obj))
+        if name is None and "." in candidate:
+            # A method made on access (scikit-learn's available_if) is a new
+            # object each time: go through its class.
+            parent, _, attr = candidate.rpartition(".")
+            owner = documented.get(id(_own_object(parent)))
+            if owner is not None and f"{owner}.{attr}" in env.get_domain("py").objects:
+                name = f"{owner}.{attr}"
         if name is not None:
             return env.get_domain("py").resolve_xref(
                 env, node["refdoc"], app.builder, "obj", name, node, contnode
@@ -347,6 +354,13 @@ def _resolve_own_names(app, env, node, contnode):
     # page's tables): the one documented name of the package ending in it.
     if "." not in target:
         names = {n for n in documented.values() if n.rsplit(".", 1)[-1] == target}
+        if len(names) > 1:
+            # A function of a module wins over methods of the same name.
+            names = {
+                n
+                for n in names
+                if inspect.ismodule(_own_object(n.rsplit(".", 1)[0]))
+            }
         if len(names) == 1:
             return env.get_domain("py").resolve_xref(
                 env, node["refdoc"], app.builder, "obj", names.pop(), node, contnode

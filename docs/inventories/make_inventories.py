@@ -43,9 +43,14 @@ HERE = Path(__file__).resolve().parent
 
 
 def _public(module):
-    names = getattr(module, "__all__", None)
-    if names is None:
-        names = [n for n in dir(module) if not n.startswith("_")]
+    """``__all__`` and the public names the module itself defines."""
+    names = list(getattr(module, "__all__", ()))
+    for name in dir(module):
+        value = getattr(module, name, None) if not name.startswith("_") else None
+        if getattr(value, "__module__", None) == module.__name__ and name not in names:
+            names.append(name)
+    if not hasattr(module, "__all__"):
+        names += [n for n in dir(module) if n not in names]
     return [n for n in names if not n.startswith("_")]
 
 

@@ -76,7 +76,7 @@ def from_aeon(X):
     Returns
     -------
     motions : ndarray of shape (n, T, m) or list of (T_i, m) arrays
-        Time-major, and marked so (:func:`skcopula._sequences.mark_time_major`):
+        Time-major, and marked so (``mark_time_major``):
         short motions with more channels than frames do not warn.
 
     Examples

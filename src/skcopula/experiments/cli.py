@@ -217,6 +217,8 @@ _COMMANDS = {
         ("--subject", dict(help="train on one subject only")),
         ("--seed", dict(type=int, default=0)),
         ("--force", dict(action="store_true", help="replace --model")),
+        ("--reject-rate", dict(type=float, help="open set: the share of known "
+                               "motions to reject (method's reject_rate)")),
         *_READING,
     ]),
     "predict": ("recognise recordings with a saved model", [
@@ -506,6 +508,10 @@ def _fit(args, parser):
         parser.error(f"--model {args.model}: cannot write to {args.model.parent}.")
     bunch = _load(args, parser, args.subject)
     model = make_method(args.method, n_points=args.n_points, random_state=args.seed)
+    if args.reject_rate is not None:
+        if "reject_rate" not in model.get_params():
+            parser.error(f"--reject-rate: {args.method} has no reject_rate parameter.")
+        model.set_params(reject_rate=args.reject_rate)
     try:
         model.fit(bunch.data, np.asarray(bunch.target))
     except ValueError as exc:

@@ -267,7 +267,7 @@ def run_benchmark(
         Show a progress bar on stderr.
     confusion_method : str, default=None
         The method whose confusion matrix is kept; None: the paper's method
-        (:data:`PAPER_METHOD`) when it runs, else the first method.
+        (``PAPER_METHOD``) when it runs, else the first method.
 
     Returns
     -------

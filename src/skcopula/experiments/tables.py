@@ -46,10 +46,10 @@ def summarize(results, *, paper_k=PAPER_K):
     ----------
     results : DataFrame
         Columns ``method``, ``k``, ``rate``, ``fit_s``, ``predict_s`` (one
-        row per fold), as :attr:`BenchmarkResult.results`.
+        row per fold), as ``BenchmarkResult.results``.
     paper_k : int, default=15
         The reference k; the nearest swept k is used (see
-        :func:`reference_k`).
+        ``reference_k``).
 
     Returns
     -------
