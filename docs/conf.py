@@ -60,6 +60,17 @@ pygments_style = "sphinx"
 
 # -- autodoc / autosummary / numpydoc ---------------------------------------
 autosummary_generate = True
+# The API tables show each docstring's first sentence; "(eq. 5)" is not
+# where a sentence ends (tests/test_docs.py checks every summary).
+from sphinx.ext import autosummary as _autosummary  # noqa: E402
+
+_autosummary.WELL_KNOWN_ABBREVIATIONS = (
+    *_autosummary.WELL_KNOWN_ABBREVIATIONS,
+    *("eq.", "eqs.", "Eq.", "Fig.", "Figs.", "Sec.", "cf."),
+)
+# Signatures show defaults as written (alphas=DEFAULT_ALPHAS), not the
+# expanded tuple of floats.
+autodoc_preserve_defaults = True
 autosummary_imported_members = False
 autodoc_default_options = {"members": True, "member-order": "groupwise"}
 autodoc_typehints = "none"
@@ -357,9 +368,7 @@ def _resolve_own_names(app, env, node, contnode):
         if len(names) > 1:
             # A function of a module wins over methods of the same name.
             names = {
-                n
-                for n in names
-                if inspect.ismodule(_own_object(n.rsplit(".", 1)[0]))
+                n for n in names if inspect.ismodule(_own_object(n.rsplit(".", 1)[0]))
             }
         if len(names) == 1:
             return env.get_domain("py").resolve_xref(

@@ -1,15 +1,16 @@
 """
-=================================================
-Your own recordings: benchmark, train, save, use
-=================================================
+==========================================
+Your own recordings: read, test, save, use
+==========================================
 
 The journey from a folder of glove recordings to a saved recogniser and
-back: write (here: simulate) a folder of CSV files, compare the methods on
-it with the paper's protocols, train one, save it, load it in another
-session, recognise new recordings, and recognise a live stream.
+back, with the package's public functions: write (here: simulate) a folder
+of CSV files, read it with :func:`~skcopula.datasets.read_trials`, test
+:class:`~skcopula.CopulaRecognizer` on subjects it has not seen, train it on
+everything, save it, load it in another session and recognise new files.
 
-Every step is also one command of ``skcopula``; the command is given with
-each step.
+Each step is also a command of ``skcopula``, given with the step; the
+:ref:`getting-started page <own-recordings>` runs the commands.
 """
 
 import tempfile
@@ -17,12 +18,12 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
+import pandas as pd
+from sklearn.model_selection import LeaveOneGroupOut, cross_val_score
 
-from skcopula.datasets import load_dataset, make_hand_motions, read_recordings
-from skcopula.experiments.cli import main as skcopula
-from skcopula.experiments.registry import make_method
+from skcopula import CopulaRecognizer
+from skcopula.datasets import make_hand_motions, read_recordings, read_trials
 from skcopula.persistence import load_model, save_model
-from skcopula.streaming import StreamingRecognizer
 
 # %%
 # A folder of recordings
@@ -41,80 +42,67 @@ for i, (motion, grasp) in enumerate(zip(data.data, data.target, strict=True)):
         continue
     folder = root / f"subject{data.groups[i]}" / grasp
     folder.mkdir(parents=True, exist_ok=True)
-    time = np.arange(len(motion)) / data.frame_rate
-    np.savetxt(
-        folder / f"trial{data.repeats[i]:02d}.csv",
-        np.column_stack([time, motion]),
-        delimiter=",",
-        header=",".join(["time", *data.channel_names]),
-        comments="",
-        fmt="%.4f",
-    )
-print(sorted(p.relative_to(root).as_posix() for p in root.rglob("*.csv"))[:3])
+    frame = pd.DataFrame(motion, columns=data.channel_names)
+    frame.insert(0, "time", np.arange(len(motion)) / data.frame_rate)
+    frame.to_csv(folder / f"trial{data.repeats[i]:02d}.csv", index=False)
 
 # %%
-# Compare the methods
-# -------------------
+# Read it
+# -------
 #
-# ``skcopula benchmark`` detects the layout (subjects, then classes), reads
-# the header and drops the time column. Leaving one subject out tests on a
-# person the models have never seen::
-#
-#     skcopula benchmark --dataset my_recordings --time-column time --protocol loso
+# :func:`~skcopula.datasets.read_trials` detects the layout (subjects, then
+# classes), reads the header and takes the time column out of the channels;
+# the subjects become ``groups``.
 
-skcopula(
-    ["benchmark", "--dataset", str(root), "--time-column", "time",
-     "--protocol", "loso", "--n-points", "10,15,20", "--n-jobs", "1", "--quiet"]
-)  # fmt: skip
+recordings = read_trials(root, time_column="time")
+print(f"{len(recordings.data)} motions, layout {recordings.layout!r}")
+print(f"{recordings.data[0].shape[1]} channels, {recordings.sampling_rate:.0f} Hz")
 
 # %%
-# Train and save
-# --------------
+# Test on subjects never seen
+# ---------------------------
 #
-# Train one method on every recording and save it with the options the
-# recordings were read with (``skcopula fit --dataset my_recordings
-# --time-column time --method EC --model grasps.skops``). The file is in
-# scikit-learn's safe format (skops): loading it builds only known types.
+# Leaving one subject out trains on two people and tests on the third
+# (``skcopula benchmark --dataset my_recordings --time-column time
+# --protocol loso`` runs the same protocol for several methods at once).
 
+model = CopulaRecognizer()
+scores = cross_val_score(
+    model,
+    recordings.data,
+    recordings.target,
+    groups=recordings.groups,
+    cv=LeaveOneGroupOut(),
+)
+subjects = np.unique(recordings.groups)
+print(pd.Series(scores, index=subjects, name="recognition rate"))
+
+fig, ax = plt.subplots(figsize=(4, 2.4), layout="constrained")
+ax.bar(subjects, 100 * scores, color="0.4")
+ax.set_ylim(0, 100)
+ax.set_ylabel("recognition rate (%)")
+ax.set_title("CopulaRecognizer, trained on the other subjects")
+plt.show()
+
+# %%
+# Train, save, load
+# -----------------
+#
+# Train on every recording and save the model with the options the files
+# were read with (``skcopula fit --dataset my_recordings --time-column time
+# --model grasps.skops``). The file is in skops' safe format: loading it
+# builds only known types.
+
+model.fit(recordings.data, recordings.target)
 options = {"time_column": "time"}
-recordings = load_dataset(root, **options)
-print(f"layout {recordings.layout!r}, channels {recordings.channel_names[:3]}...")
-model = make_method("EC", n_points=15).fit(recordings.data, recordings.target)
 path = save_model(model, root.parent / "grasps.skops", reading_options=options)
 
 # %%
-# Load and recognise new recordings
-# ---------------------------------
-#
-# In another session (``skcopula predict --model grasps.skops new/ --out
-# labels.csv``), the model and its reading options come back together, and
-# new files are read the same way.
+# In another session (``skcopula predict --model grasps.skops new.csv``),
+# the model and its reading options come back together, and new files are
+# read the same way, matched to the model's channels by name.
 
 loaded, options = load_model(path, return_options=True)
-new = read_recordings([root / "subject2"], **options)
+new = read_recordings(sorted((root / "subject2" / "tripod").glob("*.csv")), **options)
 labels = loaded.predict(new.data)
-for file, label in list(zip(new.filenames, labels, strict=True))[:4]:
-    print(Path(file).relative_to(root).as_posix(), "->", label)
-
-# %%
-# Recognise a live stream
-# -----------------------
-#
-# A glove sends one frame at a time. The recogniser keeps the last
-# ``window`` frames and decides every ``hop`` frames; here the stream is
-# three recordings of subject 2 played back to back.
-
-stream = np.concatenate([new.data[i] for i in (0, 5, 10)])
-live = StreamingRecognizer(loaded, window=300, hop=25)
-decisions = []
-for start in range(0, len(stream), live.hop):
-    label = live.update(stream[start : start + live.hop])
-    if label is not None:
-        decisions.append((live.n_seen_, label))
-print(f"{len(decisions)} decisions, the last: {decisions[-1][1]}")
-
-fig, ax = plt.subplots(figsize=(6, 2.5), layout="constrained")
-ax.plot([n for n, _ in decisions], [str(label) for _, label in decisions], "o")
-ax.set_xlabel("frame")
-ax.set_title("grasp recognised from the last 300 frames")
-plt.show()
+print(pd.DataFrame({"file": [Path(f).name for f in new.filenames], "label": labels}))

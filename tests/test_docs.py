@@ -473,3 +473,326 @@ def test_citation_matches_package():
     pyproject = (root / "pyproject.toml").read_text(encoding="utf-8")
     assert f'license = "{license_id}"' in pyproject
     assert "BSD 3-Clause License" in (root / "LICENSE").read_text(encoding="utf-8")
+
+
+# -- One definition per protocol name ----------------------------------------
+
+PROTOCOLS_PAGE = DOCS / "user_guide" / "protocols.rst"
+
+
+def _doc_pages():
+    """Every page of the site's sources, the README and the gallery."""
+    pages = [
+        p
+        for p in DOCS.rglob("*")
+        if p.suffix in (".rst", ".md")
+        and not p.relative_to(DOCS).parts[0].startswith(("_", "auto_", "gen_"))
+    ]
+    pages.append(DOCS.parent / "README.md")
+    pages += sorted((DOCS.parent / "examples").glob("*.py"))
+    return sorted(pages)
+
+
+def _defined_names(section):
+    """The names the first column of a table of the protocols page defines."""
+    text = PROTOCOLS_PAGE.read_text(encoding="utf-8")
+    body = re.split(rf"^{section}\n=+\n", text, flags=re.M)[1]
+    body = re.split(r"^\S.*\n=+\n", body, flags=re.M)[0]  # up to the next section
+    names = []
+    for cell in re.findall(r"^   \* - (.+(?:\n       ``.+)*)$", body, flags=re.M):
+        names += re.findall(r"``([^`]+)``", cell)
+    return names
+
+
+def test_protocols_page_defines_each_protocol_name_once():
+    """The protocols page defines every protocol and dataset name exactly once."""
+    protocols = _defined_names("Protocols")
+    datasets = _defined_names("Dataset names")
+    assert {"tenth", "tenth-unshuffled", "pooled", "loso"} <= set(protocols)
+    assert {"vmg30-31", "vmg30-23"} <= set(datasets)
+    for names in (protocols, datasets):
+        assert len(names) == len(set(names)), names
+
+
+def test_no_page_defines_a_protocol_name_again():
+    """No page but the protocols page has a definition row of a protocol name."""
+    names = _defined_names("Protocols") + _defined_names("Dataset names")
+    again = []
+    for page in _doc_pages():
+        if page == PROTOCOLS_PAGE:
+            continue
+        text = page.read_text(encoding="utf-8")
+        for name in names:
+            row = rf"^\| `{re.escape(name)}` \||^\s*\* - ``{re.escape(name)}``\s*$"
+            if re.search(row, text, flags=re.M):
+                again.append(f"{page.name}: {name}")
+    assert not again, again
+
+
+def _protocol_labels(text):
+    """The protocol and dataset names a page uses in tables and commands.
+
+    The rows of every table headed ``| dataset (protocol) |``, the
+    ``--protocol`` of every command, and every ``protocol `name` `` or
+    ```name` protocol`` of the text.
+    """
+    labels = []
+    for table in re.findall(
+        r"^\| dataset \(protocol\) \|.*\n((?:\|.*\n)+)", text, flags=re.M
+    ):
+        for dataset, protocol in re.findall(
+            r"^\| ([\w-]+) \(([\w -]+)\) \|", table, flags=re.M
+        ):
+            labels += [("dataset", dataset), ("protocol", protocol)]
+    labels += [("protocol", p) for p in re.findall(r"--protocol[ =](\w+)", text)]
+    labels += [
+        ("protocol", p)
+        for pair in re.findall(r"protocol `+([\w -]+?)`+|`+([\w -]+?)`+ protocol", text)
+        for p in pair
+        if p
+    ]
+    return labels
+
+
+def test_protocol_labels_used_in_the_docs_are_defined():
+    """Every protocol or dataset label of a table or a command is defined once."""
+    defined = {
+        "protocol": set(_defined_names("Protocols")),
+        "dataset": set(_defined_names("Dataset names")),
+    }
+    undefined = []
+    used = 0
+    for page in _doc_pages():
+        for kind, label in _protocol_labels(page.read_text(encoding="utf-8")):
+            used += 1
+            if label not in defined[kind]:
+                undefined.append(f"{page.name}: {kind} {label!r}")
+    assert used > 20  # the recogniser's tables and the commands are read
+    assert not undefined, undefined
+
+
+def test_protocol_labels_catch_an_undefined_name():
+    """The label reader finds a table row's dataset and protocol."""
+    table = "| dataset (protocol) | rate |\n|---|---|\n| vmg30 (tenth) | 1 |\n"
+    labels = _protocol_labels(table + "run `--protocol pooled`\n")
+    assert labels == [
+        ("dataset", "vmg30"),
+        ("protocol", "tenth"),
+        ("protocol", "pooled"),
+    ]
+
+
+def test_command_line_protocols_are_defined():
+    """Every choice of ``benchmark --protocol`` is a defined protocol name."""
+    from skcopula.experiments.cli import build_parser
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if a.dest == "command").choices["benchmark"]
+    choices = next(a for a in sub._actions if a.dest == "protocol").choices
+    assert set(choices) <= set(_defined_names("Protocols"))
+
+
+# -- Developer paths only in source-checkout steps ---------------------------
+
+_SOURCE_CHECKOUT = (
+    # MyST: ":::{admonition} Source checkout" ... ":::"
+    re.compile(r"^:::\{admonition\} Source checkout\n.*?^:::$", re.M | re.S),
+    # reST: ".. admonition:: Source checkout" and its indented body
+    re.compile(r"^\.\. admonition:: Source checkout\n(?:[ \t]+.*\n|\n)+", re.M),
+)
+DEVELOPER_PATHS = ("../shared", "PYTHONPATH=src")
+
+
+def _outside_source_checkout(text):
+    for pattern in _SOURCE_CHECKOUT:
+        text = pattern.sub("", text)
+    return text
+
+
+def test_pages_show_developer_paths_only_in_source_checkout_steps():
+    """No page shows ``../shared`` or ``PYTHONPATH=src`` outside a marked step."""
+    found = []
+    for page in _doc_pages():
+        text = _outside_source_checkout(page.read_text(encoding="utf-8"))
+        found += [f"{page.name}: {p}" for p in DEVELOPER_PATHS if p in text]
+    assert not found, found
+
+
+def test_source_checkout_marker_keeps_its_body_only():
+    """A marked step may show a developer path; the text around it may not."""
+    text = (
+        "before\n:::{admonition} Source checkout\nPYTHONPATH=src python x.py\n:::\n"
+        "after ../shared/data\n"
+    )
+    kept = _outside_source_checkout(text)
+    assert "PYTHONPATH=src" not in kept
+    assert "../shared" in kept
+
+
+# -- API summaries, inventories ----------------------------------------------
+
+
+def test_api_summaries_end_at_a_sentence_end():
+    """No summary of the API tables stops inside a parenthesis such as "(eq."."""
+    pytest.importorskip("sphinx", reason="the summaries are Sphinx's (docs extra)")
+    import runpy
+
+    from docutils.frontend import get_default_settings
+    from docutils.parsers.rst import Parser
+    from sphinx.ext import autosummary
+
+    runpy.run_path(str(DOCS / "conf.py"))  # adds the abbreviations it declares
+    settings = get_default_settings(Parser)
+    cut = []
+    for dotted, obj in _documented_objects():
+        doc = inspect.getdoc(obj)
+        if not doc:
+            continue
+        summary = autosummary.extract_summary(doc.splitlines(), settings)
+        if summary.count("(") != summary.count(")"):
+            cut.append(f"{dotted}: {summary}")
+    assert not cut, cut
+
+
+def _inventory_names(path):
+    import zlib
+
+    data = path.read_bytes()
+    at = 0
+    for _ in range(4):
+        at = data.index(b"\n", at) + 1
+    header = data[:at].decode()
+    lines = zlib.decompress(data[at:]).decode().splitlines()
+    return header, [line.split(" ", 1)[0] for line in lines]
+
+
+@pytest.mark.parametrize("project", ["sklearn", "numpy", "scipy", "pandas"])
+def test_inventory_names_exist_in_the_installed_package(project):
+    """Every name of a shipped inventory is an object of the installed package."""
+    module = importlib.import_module(project)
+    header, names = _inventory_names(DOCS / "inventories" / f"{project}.inv")
+    assert f"# Version: {module.__version__}" in header or "# Version:" in header
+    assert len(names) > 100
+    missing = []
+    for name in names:
+        parts = name.split(".")
+        for cut in range(len(parts), 0, -1):
+            try:
+                obj = importlib.import_module(".".join(parts[:cut]))
+                break
+            except ImportError:
+                continue
+        try:
+            for attr in parts[cut:]:
+                obj = getattr(obj, attr)
+        except (AttributeError, ImportError):
+            missing.append(name)
+    assert not missing, missing[:10]
+
+
+def test_conf_inventories_are_local_files():
+    """The docs' intersphinx inventories are files, so the build stays offline."""
+    spec = importlib.util.spec_from_file_location(
+        "check_offline", DOCS / "check_offline.py"
+    )
+    check_offline = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(check_offline)
+    assert check_offline._conf_inventories(DOCS / "conf.py") == []
+    remote = {"numpy": ("https://numpy.org/doc/stable/", None)}
+    assert check_offline.remote_inventories(remote)
+
+
+# -- The own-data journey of the getting-started page -------------------------
+
+
+def _own_recordings_section():
+    text = (DOCS / "getting_started.rst").read_text(encoding="utf-8")
+    return text.split(".. _own-recordings:")[1]
+
+
+def _blocks(text, language):
+    blocks = re.findall(rf"\.\. code-block:: {language}\n\n((?:[ \t]+.*\n|\n)+)", text)
+    return [textwrap.dedent(b) for b in blocks]
+
+
+def _write_recordings(root):
+    """A subject/class folder of CSV files with a header of channel names."""
+    import pandas as pd
+
+    from skcopula.datasets import make_hand_motions
+
+    data = make_hand_motions("grasp", n_subjects=2, n_repeats=5, random_state=0)
+    keep = ["large_diameter", "medium_wrap", "lateral_pinch", "tripod"]
+    files = []
+    for k, (motion, label, subject) in enumerate(
+        zip(data.data, data.target, data.groups, strict=True)
+    ):
+        if label in keep:
+            folder = root / f"subject{subject}" / label
+            folder.mkdir(parents=True, exist_ok=True)
+            path = folder / f"trial{k:03d}.csv"
+            pd.DataFrame(motion, columns=data.channel_names).to_csv(path, index=False)
+            files.append(path)
+    return files, keep
+
+
+@pytest.mark.slow
+def test_getting_started_own_recordings_run_as_written(tmp_path, monkeypatch, capsys):
+    """The page's fit / predict / open-set commands and Python run on a folder."""
+    import os
+    import shlex
+    import shutil
+    import subprocess
+    import sys
+
+    import pandas as pd
+
+    section = _own_recordings_section()
+    commands = [
+        line
+        for block in _blocks(section, "bash")
+        for line in block.splitlines()
+        if line.strip()
+    ]
+    assert [c.split()[:2] for c in commands] == [
+        ["skcopula", "fit"],
+        ["skcopula", "predict"],
+        ["skcopula", "fit"],
+        ["skcopula", "predict"],
+    ]
+    assert any("--reject-rate" in c for c in commands)
+    files, classes = _write_recordings(tmp_path / "my_recordings")
+    (tmp_path / "new").mkdir()
+    for k, name in enumerate(sorted(set(re.findall(r"new/(\S+\.csv)", section)))):
+        shutil.copy(files[k * 7], tmp_path / "new" / name)
+    env = dict(os.environ)
+    env["PATH"] = str(Path(sys.executable).parent) + os.pathsep + env["PATH"]
+    outputs = []
+    for command in commands:
+        done = subprocess.run(
+            shlex.split(command),
+            cwd=tmp_path,
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+        assert done.returncode == 0, (command, done.stderr)
+        outputs.append(done.stdout)
+    from io import StringIO
+
+    table = pd.read_csv(StringIO(outputs[1]))
+    assert list(table.columns) == ["file", "label", "score", "rejected"]
+    assert set(table["label"]) <= set(classes)
+    written = pd.read_csv(tmp_path / "labels.csv")
+    assert list(written.columns) == ["file", "label", "score", "rejected"]
+    assert written["rejected"].dtype == bool
+    # The Python version of the same journey.
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "grasps.skops").unlink()
+    (python,) = _blocks(section, "python")
+    exec(compile(python, "getting_started.rst", "exec"), {})
+    printed = capsys.readouterr().out
+    assert "subject/class 40 motions" in printed
+    assert re.search(r"recognition rate [\d.]+% ± [\d.]+%", printed)
+    assert (tmp_path / "grasps.skops").is_file()
