@@ -177,7 +177,7 @@ html_theme_options = {
     "footer_start": ["copyright"],
     "footer_end": ["sphinx-version"],
 }
-html_sidebars = {"index": [], "getting_started": []}
+html_sidebars = {"index": [], "getting_started": [], "choosing_an_estimator": []}
 html_context = {"default_mode": "light"}
 
 # -- Pages written alongside the code ---------------------------------------
