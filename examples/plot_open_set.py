@@ -94,29 +94,60 @@ for train, test in splits:
 fpr, tpr, _ = roc_curve(np.concatenate(truth), np.concatenate(scores))
 print(f"unknown-vs-known AUROC: {np.mean(aurocs):.3f} (mean over the splits)")
 
-fig, ax = plt.subplots(figsize=(6.5, 5), layout="constrained")
-ax.plot(100 * fpr, 100 * tpr, color="0.6", label="every level of the unknown score")
-ax.plot(
-    100 * stated[:, 0], 100 * stated[:, 1], "o-", label="OpenSetClassifier(reject_rate)"
-)
-labelled = set()  # rates giving the same point are labelled once
-for r, (k, u) in zip(rates, stated, strict=True):
-    if (round(k, 3), round(u, 3)) in labelled:
-        continue
-    labelled.add((round(k, 3), round(u, 3)))
-    ax.annotate(
-        f"{r:g}", (100 * k, 100 * u), textcoords="offset points", xytext=(4, -10)
+
+def label_points(ax, points, texts, side, min_gap=2.0):
+    """Label the points on one side, skipping the origin (nothing rejected,
+    said in the title) and a point closer than ``min_gap`` to a labelled one."""
+    done = [(0.0, 0.0)]
+    offset, align = ((7, -3), "left") if side == "right" else ((-7, -3), "right")
+    for (x, y), text in zip(points, texts, strict=True):
+        if any(np.hypot(x - u, y - v) < min_gap for u, v in done):
+            continue
+        done.append((x, y))
+        ax.annotate(
+            text,
+            (x, y),
+            textcoords="offset points",
+            xytext=offset,
+            ha=align,
+            size=8,
+        )
+
+
+fig, axes = plt.subplots(1, 2, figsize=(9, 4.2), layout="constrained")
+for ax, zoom in zip(axes, (False, True), strict=True):
+    ax.plot(100 * fpr, 100 * tpr, color="0.7", label="every level of the unknown score")
+    ax.plot(
+        100 * stated[:, 0],
+        100 * stated[:, 1],
+        "o-",
+        color="C0",
+        label="OpenSetClassifier(reject_rate)",
     )
-ax.plot(100 * paper[:, 0], 100 * paper[:, 1], "s--", label="eq. 11, alpha")
-for a, (k, u) in zip(alphas, paper, strict=True):
-    ax.annotate(f"{a}", (100 * k, 100 * u), textcoords="offset points", xytext=(4, 4))
-ax.set_xlabel("known motions rejected (%)")
-ax.set_ylabel("unknown motions rejected (%)")
-ax.set_xlim(-2, 102)
-ax.set_ylim(-2, 102)
-ax.set_title("Three grasps never trained (synthetic data)")
-ax.grid(alpha=0.3)
-ax.legend(loc="lower right")
+    ax.plot(
+        100 * paper[:, 0],
+        100 * paper[:, 1],
+        "s--",
+        color="C3",
+        markerfacecolor="white",
+        label="eq. 11, alpha",
+    )
+    ax.set_xlabel("known motions rejected (%)")
+    ax.grid(alpha=0.3)
+    if zoom:
+        # Labels on the zoomed panel only: reject_rate (r) right of its
+        # points, alpha left of them.
+        label_points(ax, 100 * stated, [f"r={r:g}" for r in rates], "right")
+        label_points(ax, 100 * paper, [f"α={a}" for a in alphas], "left")
+        ax.set_xlim(-3, 25)
+        ax.set_ylim(-2, 70)
+        ax.set_title("zoom (at the origin: r=0, α=5 and 8)", size=10)
+    else:
+        ax.set_xlim(-2, 102)
+        ax.set_ylim(-2, 102)
+        ax.set_ylabel("unknown motions rejected (%)")
+        ax.set_title("Three grasps never trained (synthetic data)", size=10)
+        ax.legend(loc="lower right", fontsize=8)
 plt.show()
 
 # %%
