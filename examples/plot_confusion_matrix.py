@@ -11,6 +11,7 @@ summarised as a confusion matrix.
 """
 
 import matplotlib.pyplot as plt
+import numpy as np
 from sklearn.metrics import ConfusionMatrixDisplay
 from sklearn.model_selection import LeaveOneGroupOut, cross_val_predict
 from sklearn.pipeline import make_pipeline
@@ -30,12 +31,15 @@ print(
 
 # %%
 # Rows are the true grasps, columns the recognised ones, normalised per row.
+# The grasps are in the order of the classifier's ``classes_`` (sorted
+# names), the order of every confusion matrix of the documentation, the
+# benchmark's (``skcopula benchmark --out DIR``) included.
 
 fig, ax = plt.subplots(figsize=(8, 7), layout="constrained")
 ConfusionMatrixDisplay.from_predictions(
     data.target,
     y_pred,
-    labels=data.target_names,
+    labels=np.unique(data.target),
     normalize="true",
     xticks_rotation="vertical",
     values_format=".1f",
