@@ -30,10 +30,9 @@ methods, at k = 20 on the same protocol.
 """
 
 import argparse
-import time
 import warnings
 
-import numpy as np
+from _harness import best_time
 from sklearn.base import clone
 from sklearn.pipeline import make_pipeline
 
@@ -52,13 +51,9 @@ from skcopula.model_selection import InvertedStratifiedKFold
 METHODS = ["EC", "TC", "GMM", "HMM", "HMM-paper"]
 
 
-def _best_of(func, repeat):
-    best = np.inf
-    for _ in range(repeat):
-        start = time.perf_counter()
-        func()
-        best = min(best, time.perf_counter() - start)
-    return best
+def _best_of(func, repeats):
+    """Least wall seconds of ``repeats`` calls of ``func``."""
+    return best_time(func, repeats, clock="wall")[0]
 
 
 def bench_speed():

@@ -31,6 +31,7 @@ import time
 
 import numpy as np
 import pandas as pd
+from _harness import best_time, best_times
 from scipy.stats import kendalltau, spearmanr
 
 from skcopula.dependence import (
@@ -58,26 +59,6 @@ def glove_like(n_motions, n_frames, n_channels, seed=0):
     still = rng.random((n_motions, n_channels)) < 0.1  # joints that do not move
     angles[np.broadcast_to(still[:, None, :], angles.shape)] = 128.0
     return angles
-
-
-def best_time(func, repeat):
-    """Best wall time of ``repeat`` calls of ``func``."""
-    return best_times({"f": func}, repeat)["f"]
-
-
-def best_times(funcs, repeat):
-    """Best wall time of each function, timed in interleaved rounds.
-
-    Interleaving spreads the load of a shared machine over all candidates
-    instead of letting it fall on whichever runs during a busy spell.
-    """
-    best = dict.fromkeys(funcs, np.inf)
-    for _ in range(repeat):
-        for name, func in funcs.items():
-            start = time.perf_counter()
-            func()
-            best[name] = min(best[name], time.perf_counter() - start)
-    return best
 
 
 def scipy_spearman_loop(X):
@@ -212,7 +193,7 @@ def main(argv=None):
         ("gini_matrix", gini_matrix, args.repeat),
         ("blomqvist_matrix", blomqvist_matrix, args.repeat),
     ):
-        seconds[name] = best_time(lambda f=func: f(X), rep)
+        seconds[name] = best_time(lambda f=func: f(X), rep, clock="wall")[0]
         print(f"{name:34s} {seconds[name]:10.4f} {seconds[name] / engine:10.2f}")
     n_loop = min(n, 5)
     start = time.perf_counter()

@@ -48,13 +48,10 @@ import argparse
 import sys
 import time
 import warnings
-from pathlib import Path
 
 import numpy as np
-from sklearn.base import BaseEstimator, TransformerMixin
-from sklearn.linear_model import RidgeClassifierCV
+from _harness import DATA, PANEL, has_aeon, load, minirocket_ridge, registered
 from sklearn.pipeline import make_pipeline
-from sklearn.preprocessing import StandardScaler
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
 from skcopula._compat import final_estimator
@@ -67,90 +64,13 @@ from skcopula.model_selection import (
     unknown_rejection_rate,
     unknown_score,
 )
-from skcopula.preprocessing import resample
 from skcopula.rejection import OpenSetClassifier
 
-DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
-
-#: UEA sets of the panel: short name -> (folder, problem name).
-UEA = {
-    "natops": ("uea-natops", "NATOPS"),
-    "libras": ("uea-libras", "Libras"),
-    "epilepsy": ("uea-epilepsy", "Epilepsy"),
-    "racketsports": ("uea-racketsports", "RacketSports"),
-    "uwave": ("uea-uwavegesturelibrary", "UWaveGestureLibrary"),
-    "basicmotions": ("uea-basicmotions", "BasicMotions"),
-}
-DATASETS = ["synthetic", "vmg30", *UEA]
-
-
-def load(name):
-    """``(X, y)`` of a dataset as a list of motions, or None when absent."""
-    from skcopula.datasets import make_hand_motions, read_trials, read_ts
-
-    if name == "synthetic":
-        X, y = make_hand_motions("both", n_subjects=1, random_state=0, return_X_y=True)
-        return list(X), np.asarray(y)
-    if name == "vmg30":
-        folder = DATA / "vmg30-grasp"
-        if not folder.is_dir():
-            return None
-        # The 23 glove sensors (the two quaternions are left out).
-        X, y = read_trials(
-            folder, pattern="*.txt", usecols=slice(2, 25), return_X_y=True
-        )
-        return list(X), np.asarray(y)
-    folder, problem = UEA[name]
-    if not (DATA / folder).is_dir():
-        return None
-    X, y = [], []
-    for part in ("TRAIN", "TEST"):  # pooled: the benchmark makes its own splits
-        Xp, yp = read_ts(DATA / folder / f"{problem}_{part}.ts", return_X_y=True)
-        X.extend(list(Xp))
-        y.extend(list(yp))
-    return X, np.asarray(y)
+DATASETS = ["synthetic", *PANEL]
 
 
 # --------------------------------------------------------------------------
 # Methods
-
-
-def _registered(name):
-    """A method of the registry, taking raw motions."""
-    from skcopula.experiments.registry import make_method
-
-    return make_method(name, random_state=0)
-
-
-class ToAeon(TransformerMixin, BaseEstimator):
-    """Motions linearly re-sampled to the median training length, channel-major."""
-
-    def fit(self, X, y=None):
-        self.length_ = max(9, int(np.median([len(m) for m in X])))
-        return self
-
-    def transform(self, X):
-        return np.transpose(resample(X, self.length_, method="linear"), (0, 2, 1))
-
-
-def _minirocket():
-    """MiniRocket features, standardised, in a ridge classifier (decision scores)."""
-    from aeon.transformations.collection.convolution_based import MiniRocket
-
-    return make_pipeline(
-        ToAeon(),
-        MiniRocket(random_state=0, n_jobs=1),
-        StandardScaler(),
-        RidgeClassifierCV(alphas=np.logspace(-3, 3, 10)),
-    )
-
-
-def _has_aeon():
-    try:
-        import aeon  # noqa: F401
-    except ImportError:
-        return False
-    return True
 
 
 def methods(rate):
@@ -163,11 +83,11 @@ def methods(rate):
             None,
         ),
         "EC-trend + OpenSet": (
-            lambda: OpenSetClassifier(_registered("EC-trend"), reject_rate=rate),
+            lambda: OpenSetClassifier(registered("EC-trend"), reject_rate=rate),
             rate,
         ),
         "MiniRocket ridge + OpenSet": (
-            lambda: OpenSetClassifier(_minirocket(), reject_rate=rate),
+            lambda: OpenSetClassifier(minirocket_ridge(), reject_rate=rate),
             rate,
         ),
     }
@@ -387,7 +307,7 @@ def main(argv=None):
     if args.methods != "all":
         wanted = args.methods.split(",")
         table = {k: v for k, v in table.items() if any(w in k for w in wanted)}
-    if not _has_aeon():
+    if not has_aeon():
         table = {k: v for k, v in table.items() if "MiniRocket" not in k}
         print("note: aeon is not installed; the MiniRocket peer is skipped.")
     if args.tenth:

@@ -30,28 +30,23 @@ thread. Run from the repository (it needs its git history)::
 
 import argparse
 import importlib
-import os
 import shutil
 import subprocess
 import sys
 import tarfile
 import tempfile
-import time
 import warnings
 from io import BytesIO
 from pathlib import Path
 
-for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_var, "1")
+import numpy as np
+from _harness import best_time, load, pin_threads
 
-import numpy as np  # noqa: E402
+import skcopula
+from skcopula.model_selection import InvertedStratifiedKFold
 
-import skcopula  # noqa: E402
-from skcopula.model_selection import InvertedStratifiedKFold  # noqa: E402
-
+pin_threads()
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
-from _peer_data import load  # noqa: E402
 
 #: The last commit before the faster views (mid-ranks, serial view, batched
 #: re-sampling).
@@ -77,16 +72,6 @@ def import_baseline(ref, folder):
     shutil.move(Path(folder) / "src" / "skcopula", Path(folder) / BASELINE_NAME)
     sys.path.insert(0, str(folder))
     return importlib.import_module(BASELINE_NAME)
-
-
-def best_time(func, repeats):
-    """Least process CPU seconds of ``repeats`` calls, and the last result."""
-    best, result = np.inf, None
-    for _ in range(repeats):
-        start = time.process_time()
-        result = func()
-        best = min(best, time.process_time() - start)
-    return best, result
 
 
 def serial_input(preprocessing, model, motions):

@@ -22,35 +22,18 @@ the open-set fit over the closed-set one for both. One BLAS thread unless
 """
 
 import argparse
-import os
 import sys
-import time
+import warnings
 
-for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_name, "1")
+import numpy as np
+from _harness import PANEL, best_time, load, pin_threads
+from sklearn.covariance import ledoit_wolf_shrinkage
 
-import warnings  # noqa: E402
-from pathlib import Path  # noqa: E402
+from skcopula import rejection
+from skcopula.recognizer import CopulaRecognizer
+from skcopula.rejection import _ledoit_wolf_shrinkage
 
-import numpy as np  # noqa: E402
-from sklearn.covariance import ledoit_wolf_shrinkage  # noqa: E402
-
-from skcopula import rejection  # noqa: E402
-from skcopula.recognizer import CopulaRecognizer  # noqa: E402
-from skcopula.rejection import _ledoit_wolf_shrinkage  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _peer_data import PANEL, load  # noqa: E402
-
-
-def _best(func, R, repeats):
-    """Least process CPU seconds of ``func(R)`` over ``repeats`` calls, and its value."""
-    best = np.inf
-    for _ in range(repeats):
-        start = time.process_time()
-        value = func(R)
-        best = min(best, time.process_time() - start)
-    return best, float(value)
+pin_threads()
 
 
 def _sklearn_weight(R, gram=None):
@@ -60,14 +43,13 @@ def _sklearn_weight(R, gram=None):
 
 def _fit_seconds(X, y, reject_rate, repeats):
     """Least process CPU seconds of ``CopulaRecognizer(reject_rate).fit``."""
-    best = np.inf
-    for _ in range(repeats):
-        start = time.process_time()
+
+    def fit():
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", UserWarning)
             CopulaRecognizer(reject_rate=reject_rate).fit(X, y)
-        best = min(best, time.process_time() - start)
-    return best
+
+    return best_time(fit, repeats)[0]
 
 
 def fit_table(names, repeats):
@@ -113,10 +95,13 @@ def main(argv=None):
         n, p = (int(v) for v in size.lower().split("x"))
         R = rng.normal(size=(n, p)) * rng.uniform(0.5, 2.0, p)
         R -= R.mean(axis=0)
-        slow, expected = _best(
-            lambda A: ledoit_wolf_shrinkage(A, assume_centered=True), R, args.repeats
+        slow, expected = best_time(
+            lambda R=R: float(ledoit_wolf_shrinkage(R, assume_centered=True)),
+            args.repeats,
         )
-        fast, value = _best(_ledoit_wolf_shrinkage, R, args.repeats)
+        fast, value = best_time(
+            lambda R=R: float(_ledoit_wolf_shrinkage(R)), args.repeats
+        )
         diff = abs(value - expected) / max(abs(expected), 1e-300)
         print(
             f"{size:>12} {slow:10.3f} {fast:8.4f} {slow / max(fast, 1e-9):7.1f} "
