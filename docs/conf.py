@@ -60,6 +60,52 @@ pygments_style = "sphinx"
 
 # -- autodoc / autosummary / numpydoc ---------------------------------------
 autosummary_generate = True
+# Every API page names the user-guide page of its topic, by the module that
+# defines the object (the API page lists the names; class.rst, function.rst
+# and data.rst print the link).
+_USER_GUIDE = {
+    "skcopula.preprocessing": "user_guide/method",
+    "skcopula.dependence": "user_guide/method",
+    "skcopula.marginals": "user_guide/beyond_the_paper",
+    "skcopula.distances": "user_guide/method",
+    "skcopula.templates": "user_guide/method",
+    "skcopula.classification": "user_guide/method",
+    "skcopula.matrices": "user_guide/beyond_the_paper",
+    "skcopula.nearest": "user_guide/beyond_the_paper",
+    "skcopula.features": "user_guide/beyond_the_paper",
+    "skcopula.baselines": "user_guide/baselines",
+    "skcopula.recognizer": "recognizer",
+    "skcopula.rejection": "user_guide/open_set",
+    "skcopula.streaming": "user_guide/live",
+    "skcopula.model_selection": "user_guide/protocols",
+    "skcopula.datasets": "user_guide/data",
+    "skcopula.convert": "user_guide/data",
+    "skcopula.persistence": "getting_started",
+    "skcopula.experiments": "results",
+    "skcopula.exceptions": "user_guide/data",
+}
+
+
+def _user_guide_pages():
+    import importlib
+
+    pages = {}
+    text = (DOCS / "api.rst").read_text(encoding="utf-8")
+    for dotted in re.findall(r"^[ \t]+(skcopula(?:\.\w+)+)[ \t]*$", text, flags=re.M):
+        module_name, _, attr = dotted.rpartition(".")
+        obj = getattr(importlib.import_module(module_name), attr, None)
+        home = getattr(obj, "__module__", None) or module_name
+        if not isinstance(home, str) or not home.startswith("skcopula"):
+            home = module_name
+        for prefix in sorted(_USER_GUIDE, key=len, reverse=True):
+            if home == prefix or home.startswith(prefix + "."):
+                pages[dotted] = _USER_GUIDE[prefix]
+                break
+    return pages
+
+
+autosummary_context = {"user_guide": _user_guide_pages()}
+
 # The API tables show each docstring's first sentence; "(eq. 5)" is not
 # where a sentence ends (tests/test_docs.py checks every summary).
 from sphinx.ext import autosummary as _autosummary  # noqa: E402
