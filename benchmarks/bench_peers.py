@@ -106,7 +106,7 @@ from sklearn.preprocessing import FunctionTransformer  # noqa: E402
 from skcopula import CopulaTemplateClassifier, LowPassResampler  # noqa: E402
 from skcopula.model_selection import InvertedStratifiedKFold  # noqa: E402
 from skcopula.preprocessing import resample  # noqa: E402
-from skcopula.recognizer import VIEWS, CopulaRecognizer  # noqa: E402
+from skcopula.recognizer import EXPERTS, VIEWS, CopulaRecognizer  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _peer_data import PANEL, UEA, default_split, load  # noqa: E402
@@ -233,6 +233,7 @@ def _peer(label):
 METHODS = {
     "EC (paper)": lambda: make_pipeline(LowPassResampler(), CopulaTemplateClassifier()),
     "CopulaRecognizer": CopulaRecognizer,
+    "CopulaRecognizer +trees": lambda: CopulaRecognizer(experts=EXPERTS),
     "TC @15": lambda: _baseline("TC"),
     "GMM @15": lambda: _baseline("GMM"),
     "HMM @15": lambda: _baseline("HMM"),
@@ -673,8 +674,14 @@ def main_curve(methods, factories, datasets, cache, repeats=CURVE_REPEATS):
 #: Methods of each protocol when --methods is not given.
 DEFAULT_METHODS = {
     "tenth": tuple(METHODS),
-    "default": ("CopulaRecognizer", *PEERS),
-    "curve": ("CopulaRecognizer", "MiniRocket", "MultiRocket-Hydra", "QUANT"),
+    "default": ("CopulaRecognizer", "CopulaRecognizer +trees", *PEERS),
+    "curve": (
+        "CopulaRecognizer",
+        "CopulaRecognizer +trees",
+        "MiniRocket",
+        "MultiRocket-Hydra",
+        "QUANT",
+    ),
 }
 
 
@@ -757,7 +764,7 @@ ABLATION = {
         f"without {view}": {"views": tuple(v for v in VIEWS if v != view)}
         for view in VIEWS
     },
-    "without trees (linear experts)": {"experts": ("ridge", "template")},
+    "with trees": {"experts": EXPERTS},
     "ridge expert only": {"experts": ("ridge",)},
     "template expert only": {"experts": ("template",)},
     "n_points=32": {"n_points": 32},

@@ -12,6 +12,7 @@ from sklearn.model_selection import cross_val_score
 
 from skcopula.model_selection import InvertedStratifiedKFold
 from skcopula.recognizer import (
+    DEFAULT_EXPERTS,
     EXPERTS,
     VIEWS,
     CopulaRecognizer,
@@ -112,7 +113,7 @@ def test_recognizer_decision_function_shapes(fitted):
 @pytest.fixture(scope="module")
 def fitted_with_trees():
     X, y = _data(per_class=10, lengths=(40, 60))
-    return CopulaRecognizer().fit(X, y), X, y
+    return CopulaRecognizer(experts=EXPERTS).fit(X, y), X, y
 
 
 def test_recognizer_coef_reproduces_decision(fitted_with_trees):
@@ -140,7 +141,8 @@ def test_recognizer_coef_reproduces_decision(fitted_with_trees):
 
 
 @pytest.mark.parametrize(
-    ("experts", "per_class"), [(("ridge", "template"), 10), (EXPERTS, 4)]
+    ("experts", "per_class"),
+    [(("ridge", "template"), 10), (EXPERTS, 4), (DEFAULT_EXPERTS, 10)],
 )
 def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class):
     """Without the trees, coef_ alone gives the decision (one linear model).
@@ -213,8 +215,9 @@ def test_pool_weights_favour_the_expert_that_held_out_well():
 def test_recognizer_random_state_makes_fit_repeatable():
     """The same random_state gives the same trees, hence the same decisions."""
     X, y = _data(per_class=10, lengths=(40, 60))
-    a = CopulaRecognizer(random_state=3).fit(X, y).decision_function(X)
-    b = CopulaRecognizer(random_state=3).fit(X, y).decision_function(X)
+    a = CopulaRecognizer(experts=EXPERTS, random_state=3).fit(X, y)
+    b = CopulaRecognizer(experts=EXPERTS, random_state=3).fit(X, y)
+    a, b = a.decision_function(X), b.decision_function(X)
     assert np.array_equal(a, b)
 
 

@@ -34,7 +34,7 @@ marginals (Sklar's theorem splits a distribution into both):
     three time scales, ``d`` of 1/64, 1/16 and 1/4 of the motion (how fast it
     moves, at several scales).
 
-Three experts judge the views. The ridge expert gives every view its own
+Two experts judge the views by default, a third on request. The ridge expert gives every view its own
 ridge classifier (one-vs-rest targets, the penalty chosen from ``alphas``
 by the closed-form leave-one-out error, :func:`loo_ridge`) and sums their
 votes; the template expert compares a motion with one template per class,
@@ -42,9 +42,9 @@ the mean of its training motions' features (the paper's eq. 9 carried over
 to the views). Both are calibrated on their leave-one-out decisions and
 pooled; that part is linear in the features, up to a term common to all
 classes (``coef_``, named by ``feature_names_out_``): a weighted sum of
-rank correlations and quantiles. The trees expert, extremely randomised
-trees on the same feature table (QUANT's settings), is what grows with the
-number of training motions; its out-of-bag votes and the linear part's
+rank correlations and quantiles. The trees expert
+(``experts=EXPERTS``), extremely randomised trees on the same feature table
+(QUANT's settings), is what grows with the number of training motions; its out-of-bag votes and the linear part's
 leave-one-out decisions weigh the two in the pool (least held-out
 log-loss), and ``feature_importances_`` name the rank correlations and
 quantiles it rests on.
@@ -92,6 +92,12 @@ VIEWS = (
 )
 #: The experts that judge the view features, pooled.
 EXPERTS = ("ridge", "template", "trees")
+#: The default experts: the linear ones. With the trees the default split
+#: gains 3.4 points on the panel mean, but at the paper's 1/10 protocol the
+#: model costs 0.95 of MiniRocket's CPU time instead of about 0.2 (the
+#: trees on PenDigits' 1 100 training motions, and on NATOPS' 4 000
+#: features): opt in with ``experts=EXPERTS``.
+DEFAULT_EXPERTS = ("ridge", "template")
 #: The trees expert: extremely randomised trees with QUANT's settings (many
 #: trees, a tenth of the features tried at every split, entropy), bootstrap
 #: samples for out-of-bag decisions.
@@ -672,7 +678,11 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
     """
 
     def __init__(
-        self, view_slices=None, alphas=DEFAULT_ALPHAS, experts=EXPERTS, random_state=0
+        self,
+        view_slices=None,
+        alphas=DEFAULT_ALPHAS,
+        experts=DEFAULT_EXPERTS,
+        random_state=0,
     ):
         self.view_slices = view_slices
         self.alphas = alphas
@@ -865,7 +875,8 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     ``n_points`` and 256 frames), marginal quantiles of channels
     and velocities over the whole motion (``"quantiles"``) and per half and
     quarter (``"segments"``), and quantiles of increments at three time
-    scales (``"increments"``). Three experts judge the features:
+    scales (``"increments"``). Two experts judge the features by default
+    (``"ridge"``, ``"template"``), a third (``"trees"``) on request:
 
     * ``"ridge"``: every view trains a ridge classifier whose penalty is
       chosen among ``alphas`` by its closed-form leave-one-out error
@@ -878,7 +889,10 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
       QUANT; bootstrap samples), the logarithm of their vote shares; its
       capacity grows with the number of training motions, where the linear
       experts saturate. Beside a linear expert it joins only when every
-      class has at least 5 training motions.
+      class has at least 5 training motions. It is not a default: it
+      raised the default-split panel mean by 3.4 points but the cost at
+      the paper's 1/10 protocol from about 0.2 to 0.95 of MiniRocket's
+      (``docs/recognizer.md``).
 
     Each linear expert's decision is divided by a temperature fitted on its
     own leave-one-out decisions of the training motions, and their mean (a
@@ -908,7 +922,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     views : tuple of str, default=("dependence", "lagged", "autocorrelation", \
 "quantiles", "segments", "increments")
         The views, distinct names among the six above.
-    experts : tuple of str, default=("ridge", "template", "trees")
+    experts : tuple of str, default=("ridge", "template")
         The experts pooled, distinct names among ``"ridge"``,
         ``"template"`` and ``"trees"``. Without ``"trees"``, or with a
         class of fewer than 5 training motions beside a linear expert,
@@ -1031,7 +1045,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         n_points=64,
         cutoff=None,
         views=VIEWS,
-        experts=EXPERTS,
+        experts=DEFAULT_EXPERTS,
         alphas=DEFAULT_ALPHAS,
         reject_rate=None,
         random_state=0,
