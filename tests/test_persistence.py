@@ -37,6 +37,19 @@ def test_load_model_predicts_as_saved(tmp_path, data, method):
         assert_array_equal(loaded.decision_function(X), model.decision_function(X))
 
 
+def test_load_model_copula_recognizer_with_trees(tmp_path):
+    """The recogniser with its trees expert loads and decides as saved."""
+    from skcopula.recognizer import EXPERTS, CopulaRecognizer
+
+    rng = np.random.default_rng(0)
+    X = [rng.normal(size=(30, 2)).cumsum(axis=0) for _ in range(20)]
+    y = np.repeat(["a", "b"], 10)
+    model = CopulaRecognizer(experts=EXPERTS).fit(X, y)
+    assert "trees" in model.pool_weights_
+    loaded = load_model(save_model(model, tmp_path / "m.skops"))
+    assert_array_equal(loaded.decision_function(X), model.decision_function(X))
+
+
 def test_load_model_fresh_process_predicts_as_saved(tmp_path, data):
     """A model saved here predicts the same labels when loaded in a new process."""
     X, y = data
@@ -117,7 +130,7 @@ def test_save_model_rejects_non_plain_options(tmp_path, data):
 
 
 def test_trusted_types_are_skcopula_and_listed_third_party():
-    """Every trusted type is skcopula's own or one of the listed hmmlearn types."""
+    """Every trusted type is skcopula's own or one of the listed third-party types."""
     names = trusted_types()
     assert "skcopula.preprocessing.LowPassResampler" in names
     others = {n for n in names if not n.startswith("skcopula.")}
@@ -125,4 +138,5 @@ def test_trusted_types_are_skcopula_and_listed_third_party():
         "collections.deque",
         "hmmlearn.base.ConvergenceMonitor",
         "hmmlearn.hmm.GaussianHMM",
+        "sklearn.tree._tree.Tree",
     }

@@ -34,6 +34,7 @@ _THIRD_PARTY = (
     "collections.deque",
     "hmmlearn.base.ConvergenceMonitor",
     "hmmlearn.hmm.GaussianHMM",
+    "sklearn.tree._tree.Tree",  # the trees of CopulaRecognizer's "trees" expert
 )
 
 _FORMAT = "skcopula-model"
@@ -55,7 +56,8 @@ def trusted_types():
 
     Every class defined in a module of skcopula, and the third-party classes
     its estimators hold (hmmlearn's ``GaussianHMM`` and its convergence
-    monitor).
+    monitor, scikit-learn's tree structure of ``CopulaRecognizer``'s trees
+    expert).
 
     Returns
     -------
