@@ -18,8 +18,13 @@ from sklearn.utils._param_validation import (
     StrOptions,
     validate_params,
 )
+from sklearn.utils.metadata_routing import _raise_for_params, _routing_enabled
 from sklearn.utils.metaestimators import _BaseComposition
-from sklearn.utils.validation import _check_sample_weight, _num_samples
+from sklearn.utils.validation import (
+    _check_method_params,
+    _check_sample_weight,
+    _num_samples,
+)
 
 __all__ = [
     "HasMethods",
@@ -27,7 +32,10 @@ __all__ = [
     "StrOptions",
     "_BaseComposition",
     "_BaseScorer",
+    "_check_method_params",
     "_check_sample_weight",
+    "_raise_for_params",
+    "_routing_enabled",
     "_fit_context",
     "_num_samples",
     "_safe_indexing",

@@ -25,6 +25,7 @@ __all__ = [
     "channel_names",
     "check_motions",
     "check_sequence_labels",
+    "encode_sequence_labels",
     "mark_time_major",
     "motion_lengths",
     "motion_slices",
@@ -62,15 +63,18 @@ def _as_float_motion(motion, index, name):
         try:
             arr = arr.astype(np.float64)
         except (TypeError, ValueError) as exc:
-            raise ValueError(
+            # numpy's own class and words: a TypeError for an object that is
+            # no number ("float() argument must be a string or a real number"),
+            # a ValueError for a string that is none.
+            raise type(exc)(
                 f"{name}[{index}] holds non-numeric values (dtype {arr.dtype}); "
-                "every channel of a motion must be numeric."
+                f"every channel of a motion must be numeric: {exc}"
             ) from exc
     if arr.ndim != 2:
         raise ValueError(
             f"{name}[{index}] must be 2-D (n_frames, n_channels); got "
-            f"{_describe(arr)}. A single-channel motion is a column: "
-            "motion.reshape(-1, 1)."
+            f"{_describe(arr)}. Reshape your data: a single-channel motion is a "
+            "column, motion.reshape(-1, 1)."
         )
     return np.ascontiguousarray(arr, dtype=np.float64), columns
 
@@ -122,6 +126,14 @@ def _check_finite(arr, where, allow_nan):
     raise ValueError(
         f"{where} contains {kind} (first at index {tuple(int(p) for p in pos)}); "
         "motions must be finite. Interpolate or drop missing frames first."
+    )
+
+
+def _zero_channels(where, shape):
+    """The message for a motion of zero channels (scikit-learn's phrase)."""
+    return (
+        f"{where} has 0 feature(s) (shape={tuple(int(d) for d in shape)}) while a "
+        "minimum of 1 is required: a motion has zero channels."
     )
 
 
@@ -187,7 +199,7 @@ def _check_motions(X, min_frames, allow_nan, name):
             raise ValueError(
                 f"{name} must be a collection of motions: a 3-D array "
                 f"(n_motions, n_frames, n_channels) or a list of 2-D arrays; got "
-                f"{_describe(X)}.{hint}"
+                f"{_describe(X)}. Reshape your data.{hint}"
             )
         if X.shape[0] == 0:
             raise ValueError(f"{name} holds zero motions; at least one is needed.")
@@ -197,7 +209,7 @@ def _check_motions(X, min_frames, allow_nan, name):
         except (TypeError, ValueError) as exc:
             raise ValueError(f"{name} holds non-numeric values: {exc}") from exc
         if arr.shape[2] == 0:
-            raise ValueError(f"{name} has zero channels.")
+            raise ValueError(_zero_channels(f"{name}[0]", arr.shape[1:]))
         if arr.shape[1] < min_frames:
             raise ValueError(
                 f"{name} motions have {arr.shape[1]} frame(s); at least "
@@ -236,7 +248,7 @@ def _check_motions(X, min_frames, allow_nan, name):
                     f"has {columns0!r}; every motion must have the same channels."
                 )
         if arr.shape[1] == 0:
-            raise ValueError(f"{name}[{i}] has zero channels.")
+            raise ValueError(_zero_channels(f"{name}[{i}]", arr.shape))
         if motions and arr.shape[1] != motions[0].shape[1]:
             raise ValueError(
                 f"{name}[{i}] has {arr.shape[1]} channels, but {name}[0] has "
@@ -492,10 +504,13 @@ def validate_motions(estimator, X, *, reset, **kwargs):
         return motions
     if m != estimator.n_features_in_:
         raise ValueError(
-            f"X has {m} channels, but {type(estimator).__name__} was fitted with "
+            f"X has {m} features, but {type(estimator).__name__} is expecting "
+            f"{estimator.n_features_in_} features as input: X has {m} channels, "
+            f"but {type(estimator).__name__} was fitted with "
             f"{estimator.n_features_in_} channels."
         )
     fitted_names = getattr(estimator, "feature_names_in_", None)
+    _warn_feature_names(estimator, fitted_names, names)
     if (
         fitted_names is not None
         and names is not None
@@ -507,6 +522,26 @@ def validate_motions(estimator, X, *, reset, **kwargs):
             f"{list(names)!r}, expected {list(fitted_names)!r}."
         )
     return motions
+
+
+def _warn_feature_names(estimator, fitted_names, names):
+    """scikit-learn's warnings when names were seen in fit or now, not both."""
+    owner = type(estimator).__name__
+    if fitted_names is not None and names is None:
+        warnings.warn(
+            f"X does not have valid feature names, but {owner} was fitted with "
+            "feature names (motions given as DataFrames); the arrays are taken "
+            "to hold those channels in that order.",
+            UserWarning,
+            stacklevel=4,
+        )
+    elif fitted_names is None and names is not None:
+        warnings.warn(
+            f"X has feature names, but {owner} was fitted without feature names; "
+            "the channels are matched by position.",
+            UserWarning,
+            stacklevel=4,
+        )
 
 
 def channel_names(estimator, n_channels):
@@ -540,21 +575,27 @@ def channel_names(estimator, n_channels):
     return [str(c) for c in names]
 
 
-def check_sequence_labels(y, n_motions, *, name="y"):
+def check_sequence_labels(y, n_motions, *, name="y", estimator=None):
     """Validate class labels for ``n_motions`` motions; return a 1-D array.
 
-    A column vector ``(n, 1)`` is flattened with scikit-learn's
+    The one label check of the package: every estimator's ``fit`` (and the
+    splitters) call it, so that every defect has one message. A column
+    vector ``(n, 1)`` is flattened with scikit-learn's
     :class:`~sklearn.exceptions.DataConversionWarning`, as scikit-learn's
-    own classifiers do.
+    own classifiers do; the messages for a missing ``y`` and for labels of
+    no class type use scikit-learn's phrases ("requires y to be passed",
+    "Unknown label type").
 
     Parameters
     ----------
     y : array-like of shape (n_motions,)
-        Class labels (integers or strings).
+        Class labels (integers, strings or booleans).
     n_motions : int
         Number of motions the labels belong to.
     name : str, default="y"
         Name of the argument, used in error messages.
+    estimator : estimator instance, default=None
+        The estimator being fitted, named in the message for a missing ``y``.
 
     Returns
     -------
@@ -564,15 +605,23 @@ def check_sequence_labels(y, n_motions, *, name="y"):
     ------
     ValueError
         If ``y`` is missing, not 1-D, of the wrong length, empty, holds NaN,
-        infinity or None, or continuous values.
+        infinity or None, continuous values, or a mix of numbers and strings.
 
     Examples
     --------
     >>> check_sequence_labels(["a", "b"], 2)
     array(['a', 'b'], dtype='<U1')
+    >>> check_sequence_labels(["a", None], 2)
+    Traceback (most recent call last):
+    ...
+    ValueError: y[1] is None (1 of 2 labels are None); every motion needs a label. ...
     """
     if y is None:
-        raise ValueError(f"{name} is required: one label per motion.")
+        owner = "This estimator" if estimator is None else type(estimator).__name__
+        raise ValueError(
+            f"{owner} requires {name} to be passed, but the target {name} is None: "
+            "one class label per motion."
+        )
     y = np.asarray(y)
     if y.ndim == 2 and y.shape[1] == 1:
         y = column_or_1d(y, warn=True)
@@ -596,20 +645,71 @@ def check_sequence_labels(y, n_motions, *, name="y"):
                 "labels are None); every motion needs a label. Drop the "
                 "unlabelled motions or give them a class."
             )
-    if y.dtype.kind == "O" and any(
-        isinstance(v, numbers.Real)
-        and not isinstance(v, numbers.Integral)
-        and not np.isfinite(v)
-        for v in y
-    ):
-        raise ValueError(f"{name} contains NaN or infinity.")
+        if any(
+            isinstance(v, numbers.Real)
+            and not isinstance(v, numbers.Integral)
+            and not np.isfinite(v)
+            for v in y
+        ):
+            raise ValueError(f"{name} contains NaN or infinity.")
     # type_of_target, not check_classification_targets: the latter warns when
     # most labels are unique, which one motion per class (the paper's
     # protocol) always is.
     target_type = type_of_target(y, input_name=name)
     if target_type not in ("binary", "multiclass"):
+        kinds = sorted({type(v).__name__ for v in y.tolist()})
         raise ValueError(
-            f"{name} must hold class labels (integers or strings); got target "
-            f"type {target_type!r}. Continuous values cannot be classes."
+            f"Unknown label type: {name} must hold class labels (integers, "
+            f"strings or booleans, one kind); got target type {target_type!r} "
+            f"(values of type {', '.join(kinds)}). Continuous values cannot be "
+            "classes."
         )
     return y
+
+
+def encode_sequence_labels(estimator, y, n_motions):
+    """Validated labels as ``classes_`` and class indices; two classes or more.
+
+    :func:`check_sequence_labels`, then scikit-learn's
+    :class:`~sklearn.preprocessing.LabelEncoder` (``classes_`` sorted, in
+    the labels' dtype); the estimator's ``fit`` keeps the classes.
+
+    Parameters
+    ----------
+    estimator : estimator instance
+        The estimator being fitted (named in the messages).
+    y : array-like of shape (n_motions,)
+        Class labels.
+    n_motions : int
+        Number of motions.
+
+    Returns
+    -------
+    classes : ndarray of shape (n_classes,)
+    y_encoded : ndarray of shape (n_motions,)
+        Indices into ``classes``.
+
+    Raises
+    ------
+    ValueError
+        The errors of :func:`check_sequence_labels`, and for one class only.
+
+    Examples
+    --------
+    >>> classes, y_encoded = encode_sequence_labels(None, ["b", "a", "b"], 3)
+    >>> classes.tolist(), y_encoded.tolist()
+    (['a', 'b'], [1, 0, 1])
+    """
+    from sklearn.preprocessing import LabelEncoder
+
+    y = check_sequence_labels(y, n_motions, estimator=estimator)
+    encoder = LabelEncoder()
+    y_encoded = encoder.fit_transform(y)
+    if len(encoder.classes_) < 2:
+        owner = "The estimator" if estimator is None else type(estimator).__name__
+        raise ValueError(
+            f"{owner} needs motions of at least 2 classes; y holds one class "
+            f"only ({encoder.classes_.tolist()[0]!r}), and at least two are "
+            "needed to recognise anything."
+        )
+    return encoder.classes_, y_encoded

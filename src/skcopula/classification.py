@@ -13,6 +13,7 @@ from numbers import Integral, Real
 
 import numpy as np
 from sklearn.base import BaseEstimator
+from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
 from ._compat import Interval, MotionInputMixin, StrOptions, _fit_context
@@ -26,6 +27,7 @@ from .nearest import (
     _encode_labels,
     _training_leave_one_out,
 )
+from .rejection import OpenSetMixin, model_can_reject
 from .templates import (
     nearest_labels,
     resolve_unknown_label,
@@ -40,7 +42,7 @@ _BLOCK_BYTES = 64 * 2**20
 
 
 class CopulaTemplateClassifier(
-    MotionInputMixin, TemplateClassifierMixin, BaseEstimator
+    MotionInputMixin, OpenSetMixin, TemplateClassifierMixin, BaseEstimator
 ):
     """Nearest template of copula dependence matrices (the paper's method).
 
@@ -90,6 +92,8 @@ class CopulaTemplateClassifier(
         The dependence measure.
     t_ : float
         The order of the distance.
+    alpha_ : float or None
+        The threshold divisor (``alpha``).
     unknown_label_ : int or str
         The label given to rejected motions (only ever given with ``alpha``).
     n_features_in_ : int
@@ -105,9 +109,16 @@ class CopulaTemplateClassifier(
 
     Notes
     -----
-    ``score`` is the accuracy: a rejected motion counts as wrong. Every
-    parameter is resolved in ``fit``: ``set_params`` after ``fit`` changes no
-    output until the next ``fit`` (``n_jobs`` changes only the speed).
+    With ``alpha`` set the classifier follows the package's open-set
+    convention (:class:`skcopula.rejection.OpenSetMixin`): ``score`` is the
+    open-set accuracy (a rejected motion of a class not in ``classes_``
+    counts as right, a rejected known motion as wrong; with ``alpha=None``
+    the plain accuracy), ``predict_proba`` and ``decision_function`` are
+    given a known class (they ignore the thresholds) and ``unknown_score``
+    exists. The paper's recognition rate, where every rejection is wrong, is
+    :func:`skcopula.model_selection.recognition_rate`. Every parameter is
+    resolved in ``fit``: ``set_params`` after ``fit`` changes no output
+    until the next ``fit`` (``n_jobs`` changes only the speed).
 
     References
     ----------
@@ -185,16 +196,17 @@ class CopulaTemplateClassifier(
         y_encoded = _encode_labels(self, y, len(matrices))
         weights = _class_weights(sample_weight, y_encoded, self.classes_)
         self.measure_, self.t_ = self.measure, _check_t(self.t)
+        self.alpha_ = None if self.alpha is None else float(self.alpha)
         self.unknown_label_ = resolve_unknown_label(
-            self.unknown_label, self.classes_, can_reject=self.alpha is not None
+            self.unknown_label, self.classes_, can_reject=self.alpha_ is not None
         )
         self.templates_ = weighted_templates(
             matrices, y_encoded, len(self.classes_), weights
         )
         self.thresholds_ = (
             np.full(len(self.classes_), np.inf)
-            if self.alpha is None
-            else template_thresholds(self.templates_, self.alpha)
+            if self.alpha_ is None
+            else template_thresholds(self.templates_, self.alpha_)
         )
         return self
 
@@ -231,9 +243,40 @@ class CopulaTemplateClassifier(
             threshold.
         """
         distances = self._distances(X)
+        if not self._can_reject():
+            return nearest_labels(distances, self.classes_)
         return nearest_labels(
             distances, self.classes_, self.thresholds_, self.unknown_label_
         )
+
+    def _can_reject(self):
+        alpha = self.alpha_ if hasattr(self, "alpha_") else self.alpha
+        return alpha is not None
+
+    @available_if(model_can_reject)
+    def unknown_score(self, X):
+        """Least distance over its template's threshold (eq. 11); with ``alpha``.
+
+        Above 1 the motion is rejected. Available only when the classifier
+        can reject (``alpha`` set).
+
+        Parameters
+        ----------
+        X : collection of motions
+            Motions to score.
+
+        Returns
+        -------
+        scores : ndarray of shape (n_motions,)
+            Higher is more unknown.
+        """
+        distances = self._distances(X)
+        nearest = distances.argmin(axis=1)
+        least = distances[np.arange(len(nearest)), nearest]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = least / self.thresholds_[nearest]
+        # A zero threshold (a template of zeros): rejected if above it.
+        return np.where(self.thresholds_[nearest] > 0, ratio, np.where(least > 0, np.inf, 0.0))
 
     def leave_one_out_distances(self, X, y, sample_weight=None):
         """Distance of every training motion to its class template without it.

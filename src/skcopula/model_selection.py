@@ -44,6 +44,7 @@ from sklearn.utils.validation import check_consistent_length
 
 from ._compat import _BaseScorer, _num_samples, final_estimator, through_steps
 from ._sequences import check_sequence_labels
+from .templates import open_set_correct
 
 __all__ = [
     "HeldOutClassSplit",
@@ -591,9 +592,7 @@ def open_set_accuracy(
     0.6
     """
     y_true, y_pred, sample_weight = _check_targets(y_true, y_pred, sample_weight)
-    known = np.isin(y_true, np.asarray(known_classes))
-    rejected = _rejected(y_pred, unknown_label)
-    correct = np.where(known, (y_true == y_pred) & ~rejected, rejected)
+    correct = open_set_correct(y_true, y_pred, known_classes, unknown_label)
     return _mean(correct, sample_weight)
 
 

@@ -17,10 +17,7 @@ from numbers import Real
 
 import numpy as np
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
-from sklearn.exceptions import DataConversionWarning
-from sklearn.preprocessing import LabelEncoder
 from sklearn.utils.extmath import softmax
-from sklearn.utils.multiclass import type_of_target
 from sklearn.utils.validation import check_is_fitted, validate_data
 
 from ._compat import (
@@ -34,7 +31,7 @@ from ._compat import (
     through_steps,
 )
 from ._persistence import VersionedPickleMixin
-from ._sequences import check_sequence_labels
+from ._sequences import check_sequence_labels, encode_sequence_labels
 from .distances import EIGEN_FLOOR, METRICS, _check_t, _weights
 from .exceptions import DegenerateModelWarning
 from .templates import class_templates, leave_one_out_distances, nearest_labels
@@ -124,35 +121,8 @@ class TemplateClassifierMixin(VersionedPickleMixin, ClassifierMixin, Transformer
 
 
 def _encode_labels(estimator, y, n):
-    """Set ``classes_``; return the encoded labels (two classes or more).
-
-    Before the shared label check, the phrases and the warning scikit-learn
-    gives for a missing ``y``, a column vector and labels of unknown type.
-    """
-    if y is None:
-        raise ValueError(
-            f"{type(estimator).__name__} requires y to be passed, but the target y "
-            "is None."
-        )
-    y = np.asarray(y)
-    if y.ndim == 2 and y.shape[1] == 1:
-        warnings.warn(
-            "A column-vector y was passed when a 1d array was expected; it is "
-            "flattened.",
-            DataConversionWarning,
-            stacklevel=3,
-        )
-        y = y.ravel()
-    type_of_target(y, input_name="y", raise_unknown=True)
-    y = check_sequence_labels(y, n)
-    encoder = LabelEncoder()
-    y_encoded = encoder.fit_transform(y)
-    estimator.classes_ = encoder.classes_
-    if len(estimator.classes_) < 2:
-        raise ValueError(
-            f"y holds one class only ({estimator.classes_[0]!r}); at least two "
-            "classes are needed to recognise anything."
-        )
+    """Set ``classes_``; return the encoded labels (two classes or more)."""
+    estimator.classes_, y_encoded = encode_sequence_labels(estimator, y, n)
     return y_encoded
 
 
@@ -177,7 +147,7 @@ def _encode_known(estimator, y, n):
     if unknown.any():
         raise ValueError(
             f"y holds labels that are not classes of the fitted estimator: "
-            f"{sorted(set(np.asarray(y)[unknown].tolist()))!r}."
+            f"{sorted(set(np.asarray(y)[unknown].tolist()), key=repr)!r}."
         )
     return np.searchsorted(estimator.classes_, y)
 

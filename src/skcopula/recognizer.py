@@ -54,7 +54,6 @@ from scipy.special import log_softmax, softmax
 from sklearn import get_config
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
 from sklearn.pipeline import Pipeline
-from sklearn.preprocessing import LabelEncoder
 from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
@@ -62,7 +61,7 @@ from ._persistence import VersionedPickleMixin
 from ._sequences import (
     channel_names,
     check_motions,
-    check_sequence_labels,
+    encode_sequence_labels,
     mark_time_major,
     motion_slices,
     validate_motions,
@@ -71,6 +70,7 @@ from .dependence import _centred_midranks_rows, _chunks, _normalised_gram
 from .features import DependenceFeatures
 from .marginals import quantile_levels
 from .preprocessing import LowPassResampler, low_pass
+from .rejection import OpenSetMixin, model_can_reject
 from .templates import weighted_templates
 
 __all__ = ["CopulaRecognizer", "loo_ridge", "serial_lags"]
@@ -740,7 +740,9 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         return np.argmax(self.decision_function(F), axis=1)
 
 
-class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
+class CopulaRecognizer(
+    VersionedPickleMixin, OpenSetMixin, ClassifierMixin, BaseEstimator
+):
     """Recommended hand-motion recogniser: copula views, ridge votes and templates.
 
     Raw motions of any length go in. Each is re-sampled to ``n_points``
@@ -840,6 +842,8 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     temperature_ : float
         Softmax temperature of ``predict_proba``, fitted on the pooled
         leave-one-out decisions.
+    reject_rate_ : float or None
+        The false-rejection rate (``reject_rate``), resolved in ``fit``.
     open_set_ : OpenSetClassifier
         The fitted rejection wrapper, when ``reject_rate`` is a number.
     unknown_label_ : int or str
@@ -853,6 +857,12 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
 
     Notes
     -----
+    With ``reject_rate`` set the model follows the package's open-set
+    convention (:class:`skcopula.rejection.OpenSetMixin`): ``score`` is the
+    open-set accuracy, ``decision_function`` and ``predict_proba`` are given
+    a known class (``predict`` is their argmax wherever it rejects nothing)
+    and ``unknown_score`` exists (only then).
+
     One training motion per class: no motion has a held-out decision, so
     the ridge temperature is 1 (its targets are +-1) and the template
     temperature is the median squared distance between templates.
@@ -966,18 +976,16 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         self : CopulaRecognizer
         """
         views, experts, alphas = self._check_params()
-        if self.reject_rate is not None:
+        # A refit keeps nothing of the previous one (open_set_, the unknown
+        # score's state ...), whatever reject_rate was then.
+        for name in [n for n in vars(self) if n.endswith("_") or n == "_unknown_state"]:
+            if not name.startswith("__"):
+                delattr(self, name)
+        self.reject_rate_ = self.reject_rate
+        if self.reject_rate_ is not None:
             return self._fit_open_set(X, y)
         motions = validate_motions(self, X, reset=True)
-        y = check_sequence_labels(y, len(motions))
-        encoder = LabelEncoder().fit(y)
-        if len(encoder.classes_) < 2:
-            raise ValueError(
-                "CopulaRecognizer needs motions of at least two classes; got one "
-                f"class, {encoder.classes_[0]!r}."
-            )
-        self.classes_ = encoder.classes_
-        y_index = encoder.transform(y)
+        self.classes_, y_index = encode_sequence_labels(self, y, len(motions))
         copula_views = _CopulaViews(
             views=views, n_points=self.n_points, cutoff=self.cutoff
         )
@@ -1002,12 +1010,13 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         from .rejection import OpenSetClassifier
 
         inner = clone(self).set_params(reject_rate=None)
-        self.open_set_ = OpenSetClassifier(inner, reject_rate=self.reject_rate)
+        self.open_set_ = OpenSetClassifier(inner, reject_rate=self.reject_rate_)
         self.open_set_.fit(X, y)
         fitted = self.open_set_.estimator_
         for name, value in vars(fitted).items():
             if name.endswith("_") and not name.startswith("_"):
                 setattr(self, name, value)
+        self.reject_rate_ = self.reject_rate
         self.unknown_label_ = self.open_set_.unknown_label_
         return self
 
@@ -1096,7 +1105,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         -------
         labels : ndarray of shape (n_motions,)
         """
-        if self.reject_rate is not None and hasattr(self, "open_set_"):
+        if hasattr(self, "open_set_"):
             return self.open_set_.predict(X)
         scores = self._decision(X)
         return self.classes_[np.argmax(scores, axis=1)]
@@ -1115,8 +1124,16 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         """
         return softmax(self._decision(X) / self.temperature_, axis=1)
 
+    def _can_reject(self):
+        fitted = hasattr(self, "reject_rate_")
+        return (self.reject_rate_ if fitted else self.reject_rate) is not None
+
+    @available_if(model_can_reject)
     def unknown_score(self, X):
-        """How unknown every motion is (above 1: rejected); needs ``reject_rate``.
+        """How unknown every motion is (above 1: rejected); with ``reject_rate``.
+
+        Available only when the model can reject (fitted, or to be fitted,
+        with ``reject_rate`` set).
 
         Parameters
         ----------
@@ -1127,12 +1144,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         scores : ndarray of shape (n_motions,)
             See :meth:`skcopula.rejection.OpenSetClassifier.unknown_score`.
         """
-        if not hasattr(self, "open_set_"):
-            check_is_fitted(self, "pipeline_")
-            raise AttributeError(
-                "unknown_score needs a model fitted with reject_rate set; got "
-                "reject_rate=None."
-            )
+        check_is_fitted(self, "open_set_")
         return self.open_set_.unknown_score(X)
 
     def __sklearn_tags__(self):

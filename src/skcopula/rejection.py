@@ -17,16 +17,24 @@ from scipy.sparse import issparse
 from sklearn.base import BaseEstimator, ClassifierMixin, MetaEstimatorMixin, clone
 from sklearn.model_selection import StratifiedKFold, check_cv
 from sklearn.utils import get_tags
+from sklearn.utils.metadata_routing import (
+    MetadataRouter,
+    MethodMapping,
+    get_routing_for_object,
+    process_routing,
+)
 from sklearn.utils.metaestimators import available_if
-from sklearn.utils.multiclass import check_classification_targets
 from sklearn.utils.validation import check_is_fitted
 
 from ._compat import (
     HasMethods,
     Interval,
     StrOptions,
+    _check_method_params,
     _fit_context,
     _num_samples,
+    _raise_for_params,
+    _routing_enabled,
     _safe_indexing,
     final_estimator,
     fit_kwargs,
@@ -34,9 +42,62 @@ from ._compat import (
 )
 from ._persistence import VersionedPickleMixin
 from ._sequences import check_sequence_labels
-from .templates import resolve_unknown_label, weighted_templates, with_unknown
+from .templates import (
+    open_set_correct,
+    resolve_unknown_label,
+    weighted_templates,
+    with_unknown,
+)
 
-__all__ = ["OpenSetClassifier"]
+__all__ = ["OpenSetClassifier", "OpenSetMixin"]
+
+
+class OpenSetMixin:
+    """The open-set convention of every estimator that can reject a motion.
+
+    * ``score`` is the open-set accuracy: a motion of a class of
+      ``classes_`` is right when it is predicted as its class (rejecting it
+      is wrong); a motion of any other class is right when it is rejected
+      (:func:`skcopula.model_selection.open_set_accuracy`). A search scored
+      by default therefore tunes the rejection. When the fitted model cannot
+      reject, it is the plain accuracy.
+    * ``predict_proba`` and ``decision_function`` are those of the class
+      *given* that the motion is of a known class: they ignore the
+      rejection, and ``predict`` is their argmax wherever it rejects nothing.
+    * ``unknown_score`` (higher is more unknown, above 1 rejected) exists
+      exactly when the model can reject (:func:`sklearn.utils.available_if`).
+
+    An estimator using it defines ``_can_reject()`` (from the fitted state
+    when fitted, else from the parameters) and ``unknown_label_``.
+    """
+
+    def score(self, X, y, sample_weight=None):
+        """Open-set accuracy: right class for known motions, rejection for others.
+
+        Parameters
+        ----------
+        X : collection of motions
+            Test motions, of known classes and possibly of others.
+        y : array-like of shape (n_motions,)
+            Their true labels (classes never trained included).
+        sample_weight : array-like of shape (n_motions,), default=None
+            Weights of the motions.
+
+        Returns
+        -------
+        score : float
+            In ``[0, 1]``; the accuracy when the model cannot reject.
+        """
+        y = check_sequence_labels(y, _num_samples(X), estimator=self)
+        y_pred = self.predict(X)
+        label = self.unknown_label_ if self._can_reject() else None
+        correct = open_set_correct(y, y_pred, self.classes_, label)
+        return float(np.average(correct, weights=sample_weight))
+
+
+def model_can_reject(estimator):
+    """``available_if`` check of ``unknown_score``: whether the model can reject."""
+    return estimator._can_reject()
 
 
 def _score_matrix(estimator, X, n_classes):
@@ -358,7 +419,11 @@ class _SharedCovariance:
 
 
 class OpenSetClassifier(
-    VersionedPickleMixin, MetaEstimatorMixin, ClassifierMixin, BaseEstimator
+    VersionedPickleMixin,
+    OpenSetMixin,
+    MetaEstimatorMixin,
+    ClassifierMixin,
+    BaseEstimator,
 ):
     """Reject motions of unknown classes at a stated false-rejection rate.
 
@@ -570,8 +635,12 @@ class OpenSetClassifier(
             )
         return scores
 
-    def _cross_validated_scores(self, X, y_encoded, sample_weight):
-        """Held-out scores from an inner stratified cross-validation."""
+    def _cross_validated_scores(self, X, y_encoded, fit_params):
+        """Held-out scores from an inner stratified cross-validation.
+
+        ``fit_params`` are the wrapped estimator's (of all the motions),
+        indexed by every fold.
+        """
         n_classes = self.classes_.size
         counts = np.bincount(y_encoded, minlength=n_classes)
         if counts.max() < 2:
@@ -587,11 +656,10 @@ class OpenSetClassifier(
             folds = list(cv.split(np.zeros(y_encoded.size), y_encoded))
         for train, test in folds:
             model = clone(self.estimator)
-            weights = None if sample_weight is None else sample_weight[train]
             model.fit(
                 _safe_indexing(X, train),
                 self.classes_[y_encoded[train]],
-                **fit_kwargs(model, weights),
+                **_check_method_params(X, fit_params, train),
             )
             fold_classes = np.searchsorted(self.classes_, model.classes_)
             S = _score_matrix(model, _safe_indexing(X, test), fold_classes.size)
@@ -678,8 +746,42 @@ class OpenSetClassifier(
         U = _rejection_matrix(self.estimator_, X)
         return S, (S if U is None else U)
 
+    def _route_fit(self, sample_weight, fit_params):
+        """The wrapped estimator's fit parameters; the weights its final step gets.
+
+        With metadata routing enabled (:func:`sklearn.set_config`), the
+        parameters the wrapped estimator requested (``set_fit_request``);
+        otherwise ``sample_weight`` for the final step, the old way.
+        """
+        if _routing_enabled():
+            routed = process_routing(
+                self, "fit", sample_weight=sample_weight, **fit_params
+            )
+            params = dict(routed.estimator.fit)
+            final = final_estimator(self.estimator)
+            wanted = get_routing_for_object(final).consumes("fit", ["sample_weight"])
+            return params, (sample_weight if wanted else None)
+        _raise_for_params(fit_params, self, "fit")
+        return fit_kwargs(self.estimator, sample_weight), sample_weight
+
+    def get_metadata_routing(self):
+        """How ``fit`` routes metadata to the wrapped estimator.
+
+        ``sample_weight`` and any other metadata the wrapped estimator (or a
+        step of it) requests with ``set_fit_request`` reach its ``fit``, in
+        the inner folds too. See scikit-learn's metadata routing guide.
+
+        Returns
+        -------
+        routing : sklearn.utils.metadata_routing.MetadataRouter
+        """
+        return MetadataRouter(owner=self).add(
+            estimator=self.estimator,
+            method_mapping=MethodMapping().add(caller="fit", callee="fit"),
+        )
+
     @_fit_context(prefer_skip_nested_validation=False)
-    def fit(self, X, y, sample_weight=None):
+    def fit(self, X, y, sample_weight=None, **fit_params):
         """Fit the wrapped classifier and the per-class thresholds.
 
         Parameters
@@ -692,20 +794,18 @@ class OpenSetClassifier(
         sample_weight : array-like of shape (n_motions,), default=None
             Weights passed to the final step's ``fit`` (and to its
             leave-one-out distances); a motion of zero weight gets no
-            held-out score.
+            held-out score. With metadata routing enabled, they reach the
+            wrapped estimator only where it requested them.
+        **fit_params : dict
+            Other metadata, routed to the wrapped estimator's ``fit`` (only
+            with metadata routing enabled).
 
         Returns
         -------
         self : OpenSetClassifier
             The fitted classifier.
         """
-        if y is None:
-            raise ValueError(
-                "OpenSetClassifier requires y to be passed, but the target y is "
-                "None: one class label per motion."
-            )
-        check_classification_targets(y)
-        y = check_sequence_labels(y, _num_samples(X))
+        y = check_sequence_labels(y, _num_samples(X), estimator=self)
         # Rows of X are indexed in the inner folds: array-likes as arrays,
         # sparse matrices in a format with rows.
         if issparse(X):
@@ -714,9 +814,8 @@ class OpenSetClassifier(
             X = np.asarray(X)
         if sample_weight is not None:
             sample_weight = np.asarray(sample_weight, dtype=np.float64)
-        self.estimator_ = clone(self.estimator).fit(
-            X, y, **fit_kwargs(self.estimator, sample_weight)
-        )
+        inner_params, final_weights = self._route_fit(sample_weight, fit_params)
+        self.estimator_ = clone(self.estimator).fit(X, y, **inner_params)
         self.classes_ = np.asarray(self.estimator_.classes_)
         self.unknown_label_ = resolve_unknown_label(
             self.unknown_label, self.classes_, can_reject=self.reject_rate > 0
@@ -725,12 +824,12 @@ class OpenSetClassifier(
         final = final_estimator(self.estimator_)
         if hasattr(final, "leave_one_out_unknown_distances"):
             held_out = self._leave_one_out_scores(
-                X, y_encoded, sample_weight, "leave_one_out_unknown_distances"
+                X, y_encoded, final_weights, "leave_one_out_unknown_distances"
             )
         elif hasattr(final, "leave_one_out_distances"):
-            held_out = self._leave_one_out_scores(X, y_encoded, sample_weight)
+            held_out = self._leave_one_out_scores(X, y_encoded, final_weights)
         else:
-            held_out = self._cross_validated_scores(X, y_encoded, sample_weight)
+            held_out = self._cross_validated_scores(X, y_encoded, inner_params)
         held_out = np.where(np.isfinite(held_out), held_out, np.nan)
         if sample_weight is not None:
             held_out[sample_weight <= 0] = np.nan
@@ -771,6 +870,12 @@ class OpenSetClassifier(
         reject = least > self.thresholds_[nearest]
         return with_unknown(self.classes_[nearest], reject, self.unknown_label_)
 
+    def _can_reject(self):
+        """An open-set classifier can always reject (at ``reject_rate=0`` its
+        unknown score still ranks the motions)."""
+        return True
+
+    @available_if(_can_reject)
     def unknown_score(self, X):
         """How unknown every motion is: its least score over that class's threshold.
 
@@ -810,7 +915,10 @@ class OpenSetClassifier(
 
     @available_if(_estimator_has("decision_function"))
     def decision_function(self, X):
-        """The wrapped classifier's ``decision_function`` (no rejection).
+        """The wrapped classifier's ``decision_function``, given a known class.
+
+        It ignores the rejection (see :class:`OpenSetMixin`): ``predict`` is
+        its argmax wherever it does not reject.
 
         Parameters
         ----------
@@ -826,7 +934,11 @@ class OpenSetClassifier(
 
     @available_if(_estimator_has("predict_proba"))
     def predict_proba(self, X):
-        """The wrapped classifier's ``predict_proba`` (no rejection).
+        """The wrapped classifier's ``predict_proba``, given a known class.
+
+        The probabilities of the known classes for a motion of one of them:
+        they ignore the rejection (see :class:`OpenSetMixin`), and
+        ``predict`` is their argmax wherever it does not reject.
 
         Parameters
         ----------

@@ -8,7 +8,7 @@ rejection of eq. 11. Values are stacks of blocks ``(n_motions, n_blocks,
 ...)``; the metric names are those of :data:`skcopula.distances.METRICS`.
 """
 
-from numbers import Real
+from numbers import Integral, Real
 
 import numpy as np
 
@@ -17,8 +17,10 @@ from .distances import METRICS, _weights, arithmetic_mean
 
 __all__ = [
     "class_templates",
+    "labels_dtype",
     "leave_one_out_distances",
     "nearest_labels",
+    "open_set_correct",
     "with_unknown",
     "pyramid_weights",
     "resolve_unknown_label",
@@ -309,13 +311,61 @@ def nearest_labels(distances, classes, thresholds=None, unknown_label=None):
     return with_unknown(labels, least > thresholds[nearest], unknown_label)
 
 
+def labels_dtype(classes, unknown_label):
+    """The dtype of predictions that may hold ``unknown_label`` among ``classes``.
+
+    The classes' dtype when the label fits it: an integer in the range of
+    integer classes (so that -1 never wraps to 255 among ``uint8`` classes),
+    a real number among float classes, a string among string classes (the
+    string dtype widened to the longer of the two). Otherwise ``object``, so
+    that a number is never turned into a string or the reverse, nor a label
+    into a boolean. It depends on the classes and the label only, so that
+    the dtype of ``predict`` does not depend on the motions of the batch.
+
+    Parameters
+    ----------
+    classes : ndarray of shape (n_classes,)
+        The classes.
+    unknown_label : int, float or str
+        Label of a rejected motion.
+
+    Returns
+    -------
+    dtype : numpy.dtype
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.templates import labels_dtype
+    >>> labels_dtype(np.array([1, 2], dtype=np.uint8), -1)
+    dtype('O')
+    >>> labels_dtype(np.array(["a", "b"]), "unknown")
+    dtype('<U7')
+    """
+    dtype = np.asarray(classes).dtype
+    is_str = isinstance(unknown_label, str | np.str_)
+    is_int = isinstance(unknown_label, Integral) and not isinstance(
+        unknown_label, bool | np.bool_
+    )
+    is_real = isinstance(unknown_label, Real) and not isinstance(
+        unknown_label, bool | np.bool_
+    )
+    if dtype.kind == "U" and is_str:
+        return np.dtype(f"<U{max(dtype.itemsize // 4, len(unknown_label))}")
+    if dtype.kind in "iu" and is_int:
+        info = np.iinfo(dtype)
+        if info.min <= int(unknown_label) <= info.max:
+            return dtype
+    if dtype.kind == "f" and is_real:
+        return dtype
+    return np.dtype(object)
+
+
 def with_unknown(labels, reject, unknown_label):
     """``labels`` with the rejected entries replaced by ``unknown_label``.
 
-    The labels keep their dtype when ``unknown_label`` is of the same kind
-    (a number among numeric classes, a string among strings, which numpy
-    widens as needed); otherwise they become an object array, so that a
-    numeric label is never turned into a string or the reverse.
+    The result has the dtype of :func:`labels_dtype` whether or not a motion
+    is rejected, so that a batch's rejections never change it.
 
     Parameters
     ----------
@@ -338,15 +388,47 @@ def with_unknown(labels, reject, unknown_label):
     array([ 1, -1])
     >>> with_unknown(np.array([1, 2]), np.array([False, True]), "unknown")
     array([1, 'unknown'], dtype=object)
+    >>> with_unknown(np.array([1, 2]), np.array([False, False]), "unknown")
+    array([1, 2], dtype=object)
     """
-    if not reject.any():
-        return labels
-    numeric_classes = labels.dtype.kind in "iufb"
-    numeric_unknown = isinstance(unknown_label, Real) and not isinstance(
-        unknown_label, bool
-    )
-    if numeric_classes == numeric_unknown:
-        return np.where(reject, unknown_label, labels)
-    out = labels.astype(object)
+    out = labels.astype(labels_dtype(labels, unknown_label))
     out[reject] = unknown_label
     return out
+
+
+def open_set_correct(y_true, y_pred, known_classes, unknown_label):
+    """Which predictions are right when unknown classes must be rejected.
+
+    A motion of a known class (one of ``known_classes``) is right when it is
+    predicted as its class, not rejected; a motion of any other class is
+    right when it is rejected (predicted as ``unknown_label``). With
+    ``unknown_label=None`` nothing counts as rejected: plain accuracy.
+
+    Parameters
+    ----------
+    y_true, y_pred : ndarray of shape (n_motions,)
+        True and predicted labels.
+    known_classes : array-like
+        The classes trained on.
+    unknown_label : object or None
+        The label of a rejected motion; None when the model cannot reject.
+
+    Returns
+    -------
+    correct : ndarray of bool of shape (n_motions,)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.templates import open_set_correct
+    >>> open_set_correct(np.array([1, 1, 3]), np.array([1, -1, -1]), [1, 2], -1)
+    array([ True, False,  True])
+    """
+    y_true, y_pred = np.asarray(y_true), np.asarray(y_pred)
+    known = np.isin(y_true.astype(object), np.asarray(known_classes, dtype=object))
+    if unknown_label is None:
+        rejected = np.zeros(y_pred.shape[0], dtype=bool)
+    else:  # an object array compares element by element whatever the types
+        rejected = np.asarray(y_pred.astype(object) == unknown_label, dtype=bool)
+    same = np.asarray(y_true.astype(object) == y_pred.astype(object), dtype=bool)
+    return np.where(known, same & ~rejected, rejected)

@@ -28,7 +28,6 @@ from joblib import Parallel, delayed
 from scipy.special import softmax
 from sklearn import get_config
 from sklearn.base import BaseEstimator, ClassifierMixin
-from sklearn.preprocessing import LabelEncoder
 from sklearn.utils import check_random_state
 from sklearn.utils.validation import check_is_fitted
 from threadpoolctl import threadpool_limits
@@ -36,7 +35,7 @@ from threadpoolctl import threadpool_limits
 from .._compat import MotionInputMixin, _fit_context
 from .._persistence import VersionedPickleMixin
 from .._sequences import (
-    check_sequence_labels,
+    encode_sequence_labels,
     motion_lengths,
     motion_slices,
     validate_motions,
@@ -309,15 +308,7 @@ class BaseSequenceClassifier(
             The fitted classifier.
         """
         motions = validate_motions(self, X, reset=True)
-        y = check_sequence_labels(y, len(motions))
-        encoder = LabelEncoder().fit(y)
-        self.classes_ = encoder.classes_
-        if len(self.classes_) < 2:
-            raise ValueError(
-                f"{type(self).__name__} needs motions of at least 2 classes; "
-                f"got 1 class ({self.classes_.tolist()[0]!r})."
-            )
-        y_encoded = encoder.transform(y)
+        self.classes_, y_encoded = encode_sequence_labels(self, y, len(motions))
         if self.standardize:
             self.channel_mean_, self.channel_scale_ = _standardiser(motions)
         else:
