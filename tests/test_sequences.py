@@ -88,7 +88,7 @@ def test_check_motions_allow_nan_keeps_nan_refuses_inf():
         ([[0, 1], [1, 0]], "1-D"),
         ([0.5, 1.5], "continuous"),
         ([0.0, np.nan], "NaN"),
-        (None, "required"),
+        (None, "requires y to be passed"),
     ],
 )
 def test_check_sequence_labels_bad_labels_raise(y, match):

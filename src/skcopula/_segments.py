@@ -225,7 +225,8 @@ def map_chunks(func, motions, n_jobs=None):
     from joblib import Parallel, delayed, effective_n_jobs
 
     n = len(motions)
-    workers = 1 if n_jobs is None else effective_n_jobs(n_jobs)
+    # effective_n_jobs(None) honours joblib.parallel_config (1 outside it).
+    workers = effective_n_jobs(n_jobs)
     workers = min(workers, n // _MIN_CHUNK)
     if workers <= 1:
         return func(motions)

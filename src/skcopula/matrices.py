@@ -5,8 +5,9 @@ pyriemann's ``Covariances``: :class:`CopulaMatrices` turns every motion into
 the dependence matrices of the segments of a temporal pyramid (optionally
 with velocities and time as channels), :class:`MarginalQuantiles` into the
 standardised quantiles of every channel in the same segments. Their output,
-``(n_motions, n_blocks, a, b)``, is what :class:`skcopula.NearestTemplate`
-takes.
+``(n_motions, n_blocks, a, b)`` (``(n_motions, d, d)`` for one dependence
+matrix per motion, the form pyriemann's estimators take), is what
+:class:`skcopula.NearestTemplate` takes.
 """
 
 from numbers import Integral, Real
@@ -105,6 +106,8 @@ class CopulaMatrices(
     >>> X = np.random.default_rng(0).normal(size=(4, 20, 3))
     >>> CopulaMatrices(pyramid=(1, 2)).fit_transform(X).shape
     (4, 3, 3, 3)
+    >>> CopulaMatrices().fit_transform(X).shape  # one block: pyriemann's form
+    (4, 3, 3)
     """
 
     _parameter_constraints: dict = {
@@ -187,13 +190,19 @@ class CopulaMatrices(
 
         Returns
         -------
-        matrices : ndarray of shape (n_motions, n_blocks, d, d)
+        matrices : ndarray of shape (n_motions, n_blocks, d, d) or (n_motions, d, d)
             ``d`` is the channel count, doubled with ``velocity``, plus one
-            with ``time_channel``.
+            with ``time_channel``. With one block (one pyramid level of one
+            segment and one measure, the default) the block axis is dropped:
+            ``(n_motions, d, d)``, the stack of matrices pyriemann's
+            estimators take (``MDM``, ``TangentSpace``; give them
+            ``shrinkage > 0``, they need positive definite matrices).
         """
         check_is_fitted(self)
         motions = validate_motions(self, X, reset=False)
-        return map_chunks(self._compute, motions, self.n_jobs)
+        out = map_chunks(self._compute, motions, self.n_jobs)
+        # One block: pyriemann's (n, d, d) stack of matrices (MDM, TangentSpace).
+        return out[:, 0] if len(self.blocks_) == 1 else out
 
 
 class MarginalQuantiles(

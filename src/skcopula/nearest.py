@@ -18,6 +18,11 @@ from numbers import Real
 import numpy as np
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
 from sklearn.utils.extmath import softmax
+from sklearn.utils.metadata_routing import (
+    MetadataRouter,
+    MethodMapping,
+    process_routing,
+)
 from sklearn.utils.validation import check_is_fitted, validate_data
 
 from ._compat import (
@@ -26,6 +31,8 @@ from ._compat import (
     _BaseComposition,
     _check_sample_weight,
     _fit_context,
+    _raise_for_params,
+    _routing_enabled,
     final_estimator,
     fit_kwargs,
     through_steps,
@@ -134,7 +141,7 @@ def _class_weights(sample_weight, y_encoded, classes):
     totals = np.bincount(y_encoded, weights=weights, minlength=len(classes))
     if np.any(totals <= 0):
         raise ValueError(
-            f"sample_weight sums to zero for class(es) {list(classes[totals <= 0])}; "
+            f"sample_weight sums to zero for class(es) {classes[totals <= 0].tolist()}; "
             "every class needs a positive total weight to have a template."
         )
     return weights
@@ -503,8 +510,38 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
         self._set_params("estimators", **params)
         return self
 
+    def get_metadata_routing(self):
+        """How ``fit`` routes metadata to the members.
+
+        Every member's ``fit`` gets the metadata it (or a step of it)
+        requests with ``set_fit_request``. See scikit-learn's metadata
+        routing guide.
+
+        Returns
+        -------
+        routing : sklearn.utils.metadata_routing.MetadataRouter
+        """
+        router = MetadataRouter(owner=self)
+        for name, est in self.estimators:
+            router.add(
+                **{name: est},
+                method_mapping=MethodMapping().add(caller="fit", callee="fit"),
+            )
+        return router
+
+    def _route_fit(self, sample_weight, fit_params):
+        """Every member's fit parameters, by name."""
+        names = [name for name, _ in self.estimators]
+        if _routing_enabled():
+            routed = process_routing(
+                self, "fit", sample_weight=sample_weight, **fit_params
+            )
+            return {name: dict(routed[name].fit) for name in names}
+        _raise_for_params(fit_params, self, "fit")
+        return {name: fit_kwargs(est, sample_weight) for name, est in self.estimators}
+
     @_fit_context(prefer_skip_nested_validation=False)
-    def fit(self, X, y, sample_weight=None):
+    def fit(self, X, y, sample_weight=None, **fit_params):
         """Fit every member and the scale of its distances.
 
         Parameters
@@ -514,7 +551,12 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
         y : array-like of shape (n_motions,)
             Class labels.
         sample_weight : array-like of shape (n_motions,), default=None
-            Weights, passed to every member (to a Pipeline's last step).
+            Weights of the scales, and passed to every member (to a
+            Pipeline's last step); with metadata routing enabled, to the
+            members that requested them only.
+        **fit_params : dict
+            Other metadata, routed to the members that request it (only with
+            metadata routing enabled).
 
         Returns
         -------
@@ -537,17 +579,23 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
                 f"weights must be {len(names)} non-negative numbers (one per "
                 f"estimator); got {self.weights!r}."
             )
+        params = self._route_fit(sample_weight, fit_params)
         self.estimators_ = [
-            clone(est).fit(X, y, **fit_kwargs(est, sample_weight))
-            for _, est in self.estimators
+            clone(est).fit(X, y, **params[name]) for name, est in self.estimators
+        ]
+        # The members whose leave-one-out distances take the weights.
+        self._weighted = [
+            any(key.endswith("sample_weight") for key in params[name])
+            for name in names
         ]
         self.named_estimators_ = dict(zip(names, self.estimators_, strict=True))
         self.classes_ = self.estimators_[0].classes_
         for name, est in self.named_estimators_.items():
             if not np.array_equal(est.classes_, self.classes_):
                 raise ValueError(
-                    f"estimator {name!r} learned the classes {list(est.classes_)}, "
-                    f"the first one {list(self.classes_)}."
+                    f"estimator {name!r} learned the classes "
+                    f"{np.asarray(est.classes_).tolist()}, the first one "
+                    f"{np.asarray(self.classes_).tolist()}."
                 )
         distances = [est.transform(X) for est in self.estimators_]
         weights = (
@@ -595,10 +643,13 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
         distances : ndarray of shape (n_motions,)
         """
         check_is_fitted(self)
+        weighted = getattr(self, "_weighted", [True] * len(self.estimators_))
         return self._combine(
             [
-                template_leave_one_out_distances(est, X, y, sample_weight)
-                for est in self.estimators_
+                template_leave_one_out_distances(
+                    est, X, y, sample_weight if weights else None
+                )
+                for est, weights in zip(self.estimators_, weighted, strict=True)
             ]
         )
 
