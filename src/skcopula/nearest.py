@@ -533,9 +533,9 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
         """Every member's fit parameters, by name."""
         names = [name for name, _ in self.estimators]
         if _routing_enabled():
-            routed = process_routing(
-                self, "fit", sample_weight=sample_weight, **fit_params
-            )
+            if sample_weight is not None:
+                fit_params = {"sample_weight": sample_weight, **fit_params}
+            routed = process_routing(self, "fit", **fit_params)
             return {name: dict(routed[name].fit) for name in names}
         _raise_for_params(fit_params, self, "fit")
         return {name: fit_kwargs(est, sample_weight) for name, est in self.estimators}

@@ -754,9 +754,9 @@ class OpenSetClassifier(
         otherwise ``sample_weight`` for the final step, the old way.
         """
         if _routing_enabled():
-            routed = process_routing(
-                self, "fit", sample_weight=sample_weight, **fit_params
-            )
+            if sample_weight is not None:
+                fit_params = {"sample_weight": sample_weight, **fit_params}
+            routed = process_routing(self, "fit", **fit_params)
             params = dict(routed.estimator.fit)
             final = final_estimator(self.estimator)
             wanted = get_routing_for_object(final).consumes("fit", ["sample_weight"])
