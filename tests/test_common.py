@@ -14,6 +14,9 @@ and are checked directly. The checks that cannot hold for a reason of the
 data contract are in ``EXPECTED_FAILED`` with that reason.
 """
 
+import warnings
+from functools import partial
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -24,7 +27,10 @@ from sklearn.base import (
     clone,
     is_classifier,
 )
-from sklearn.utils.estimator_checks import parametrize_with_checks
+from sklearn.utils.estimator_checks import (
+    _yield_all_checks,
+    parametrize_with_checks,
+)
 from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
@@ -137,6 +143,14 @@ class _TransformerOnMotions(TransformerMixin, _OnMotions):
 class _TemplateOnMotions(ClassifierMixin, TransformerMixin, _OnMotions):
     """A template classifier (a transformer to distances too), fed the rows."""
 
+    def __sklearn_tags__(self):
+        tags = super().__sklearn_tags__()
+        # The rows become motions whose copula keeps the order of the row's
+        # values, not their size: the checks' blobs are not separable by rank
+        # dependence to the 0.83 of a good classifier.
+        tags.classifier_tags.poor_score = True
+        return tags
+
 
 def _on_motions(estimator):
     if is_classifier(estimator):
@@ -164,6 +178,9 @@ ON_MOTIONS = [
     GMMSequenceClassifier(random_state=0),
     HMMSequenceClassifier(random_state=0),
     CopulaRecognizer(),
+    # The rejecting configurations, where the open-set convention lives.
+    CopulaTemplateClassifier(alpha=10),
+    CopulaRecognizer(reject_rate=0.05),
 ]
 ESTIMATORS = [_on_motions(est) for est in ON_MOTIONS] + [
     NearestTemplate(),
@@ -171,69 +188,102 @@ ESTIMATORS = [_on_motions(est) for est in ON_MOTIONS] + [
     OpenSetClassifier(NearestTemplate()),
 ]
 
-# Checks that cannot pass, with the reason (imbalanced-learn style).
-_MOTION_MESSAGES = (
-    "the one motion validator (skcopula._sequences) words its errors for "
-    "motions and channels (e.g. 'X has 1 channels, but ... was fitted with 4 "
-    "channels'), not with the literal 2-D phrases this check matches; the "
-    "error itself is raised"
-)
-_MOTIONS = {
-    "check_n_features_in_after_fitting": _MOTION_MESSAGES,
-    "check_estimators_empty_data_messages": _MOTION_MESSAGES,
-    "check_fit2d_predict1d": _MOTION_MESSAGES,
-    "check_dtype_object": _MOTION_MESSAGES,
-}
-_CLASSIFIER = {
-    **_MOTIONS,
-    "check_requires_y_none": _MOTION_MESSAGES,
-}  # the baselines validate labels with check_sequence_labels alone
-_TRANSFORMER = _MOTIONS
-_BASELINE = _CLASSIFIER
-_RANK_DATA = (
-    "the rows become motions whose copula keeps the order of the row's "
-    "values, not their size: the checks' blobs are not separable by rank "
-    "dependence to the check's accuracy of 0.83"
-)
+# Checks that cannot pass, with the reason (imbalanced-learn style) and the
+# pattern of the failure the reason explains (asserted by
+# test_expected_failures_fail_for_their_reason).
 _REJECTS = (
-    "an open-set classifier rejects about reject_rate of the motions of known "
-    "classes by design: some predictions are unknown_label_, which is not in "
-    "classes_, and the training accuracy is below the check's bound"
+    "a rejecting model gives unknown_label_ (not a class) to the motions beyond "
+    "its thresholds, while decision_function is given a known class (the "
+    "open-set convention): predict differs from the decision's argmax exactly "
+    "at the rejected motions",
+    r"(decision_function does not match classifier|Arrays are not equal)",
 )
-EXPECTED_FAILED = {
-    "CopulaRecognizer": _CLASSIFIER,
-    "OpenSetClassifier": {
-        "check_classifiers_classes": _REJECTS,
-        "check_classifiers_train": _REJECTS,
-        "check_classifiers_train(readonly_memmap=True)": _REJECTS,
-        "check_classifiers_train(readonly_memmap=True,X_dtype=float32)": _REJECTS,
-    },
-    "CopulaTemplateClassifier": {
-        **_MOTIONS,
-        "check_classifiers_train": _RANK_DATA,
-        "check_classifiers_train(readonly_memmap=True)": _RANK_DATA,
-        "check_classifiers_train(readonly_memmap=True,X_dtype=float32)": _RANK_DATA,
-    },
-    "CopulaMatrices": _TRANSFORMER,
-    "MarginalQuantiles": _TRANSFORMER,
-    "DependenceFeatures": _TRANSFORMER,
-    "LowPassResampler": _TRANSFORMER,
-    "TimeClusteringClassifier": _BASELINE,
-    "GMMSequenceClassifier": _BASELINE,
-    "HMMSequenceClassifier": _BASELINE,
+_REJECTING_CHECKS = {
+    "check_classifiers_classes": _REJECTS,
+    "check_classifiers_train": _REJECTS,
+    "check_classifiers_train(readonly_memmap=True)": _REJECTS,
+    "check_classifiers_train(readonly_memmap=True,X_dtype=float32)": _REJECTS,
 }
+EXPECTED_FAILED = {
+    "OpenSetClassifier": _REJECTING_CHECKS,
+    "CopulaTemplateClassifier(alpha=10)": _REJECTING_CHECKS,
+    # check_classifiers_classes rejects none of its motions: it passes.
+    "CopulaRecognizer(reject_rate=0.05)": {
+        check: _REJECTS
+        for check in _REJECTING_CHECKS
+        if check != "check_classifiers_classes"
+    },
+}
+
+
+def _key(inner):
+    """The table's key of an estimator: its class, or its rejecting setting."""
+    name = type(inner).__name__
+    params = inner.get_params(deep=False)
+    if params.get("alpha") is not None:
+        return f"{name}(alpha={params['alpha']:g})"
+    if name == "CopulaRecognizer" and params.get("reject_rate") is not None:
+        return f"{name}(reject_rate={params['reject_rate']:g})"
+    return name
+
+
+def _inner(estimator):
+    adapted = type(estimator).__name__.endswith("OnMotions")
+    return estimator.estimator if adapted else estimator
 
 
 def _expected_failed(estimator):
-    adapted = type(estimator).__name__.endswith("OnMotions")
-    inner = estimator.estimator if adapted else estimator
-    return EXPECTED_FAILED.get(type(inner).__name__, {})
+    table = EXPECTED_FAILED.get(_key(_inner(estimator)), {})
+    return {check: reason for check, (reason, _) in table.items()}
 
 
 @parametrize_with_checks(ESTIMATORS, expected_failed_checks=_expected_failed)
 def test_sklearn_common_checks(estimator, check):
     """Every public estimator passes scikit-learn's common checks."""
     check(estimator)
+
+
+def _check_name(check):
+    """A check's id as parametrize_with_checks writes it."""
+    if isinstance(check, partial):
+        kwargs = ",".join(
+            f"{k}={getattr(v, '__name__', v)}" for k, v in check.keywords.items()
+        )
+        return f"{check.func.__name__}({kwargs})" if kwargs else check.func.__name__
+    return check.__name__
+
+
+def _without_rejection(estimator):
+    """The same estimator with a rejection that rejects nothing."""
+    inner = clone(_inner(estimator))
+    if isinstance(inner, CopulaTemplateClassifier):
+        inner.set_params(alpha=None)
+    elif isinstance(inner, OpenSetClassifier):
+        inner.set_params(reject_rate=0.0)
+    else:
+        inner.set_params(reject_rate=None)
+    return inner if type(inner) is type(estimator) else _on_motions(inner)
+
+
+_XFAIL_CASES = [
+    pytest.param(est, check, id=f"{_key(_inner(est))}-{_check_name(check)}")
+    for est in ESTIMATORS
+    for check in _yield_all_checks(est, legacy=True)
+    if _check_name(check) in _expected_failed(est)
+]
+
+
+@pytest.mark.parametrize(("estimator", "check"), _XFAIL_CASES)
+def test_expected_failures_fail_for_their_reason(estimator, check):
+    """Every expected failure fails with the failure its reason names, and the
+    same check passes once the estimator rejects nothing (the reason's cause)."""
+    name = type(estimator).__name__
+    _, pattern = EXPECTED_FAILED[_key(_inner(estimator))][_check_name(check)]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        with pytest.raises(AssertionError, match=pattern):
+            check(name, clone(estimator))
+        check(name, _without_rejection(estimator))
 
 
 def _motion_data(n_per_class=6, n_frames=40, n_channels=3):
@@ -275,6 +325,8 @@ _CHANGES = {
     "TimeClusteringClassifier": {"n_clusters": 2, "standardize": False},
     "GMMSequenceClassifier": {"n_components": 1, "standardize": False},
     "HMMSequenceClassifier": {"n_states": 2, "standardize": False},
+    "CopulaRecognizer": {"reject_rate": None, "n_points": 8},
+    "OpenSetClassifier": {"reject_rate": 0.4, "threshold_rule": "location"},
 }
 
 
@@ -296,6 +348,8 @@ _SET_PARAMS_CASES = [
     (TimeClusteringClassifier(random_state=0), _motion_data),
     (GMMSequenceClassifier(random_state=0), _motion_data),
     (HMMSequenceClassifier(random_state=0), _motion_data),
+    (CopulaRecognizer(reject_rate=0.05, n_points=16), _motion_data),
+    (OpenSetClassifier(NearestTemplate()), _stack_data),
 ]
 
 
