@@ -10,8 +10,12 @@ feature count, the row's values decide the motion's dependence and
 marginals, and NaN, infinity and object data reach the estimator unchanged.
 Transformers' outputs are flattened to 2-D. The estimators on stacks of
 blocks (NearestTemplate, DistanceFusion of them) take 2-D data themselves
-and are checked directly. The checks that cannot hold for a reason of the
-data contract are in ``EXPECTED_FAILED`` with that reason.
+and are checked directly. The rejecting configurations
+(``CopulaTemplateClassifier(alpha=10)``, ``OpenSetClassifier``,
+``CopulaRecognizer(reject_rate=0.05)``) are checked too. The checks that
+cannot hold are in ``EXPECTED_FAILED`` with their reason and the pattern of
+the failure, and ``test_expected_failures_fail_for_their_reason`` asserts
+both: the check fails that way, and passes once nothing is rejected.
 """
 
 import warnings
