@@ -269,7 +269,7 @@ def test_leave_one_out_closed_form_equals_brute_force(metric, t):
 def test_leave_one_out_frechet_rebuilds_templates():
     """Under an SPD metric the leave-one-out templates are Frechet means of the rest."""
     X, y = _dataset(n_per_class=3)
-    M = CopulaMatrices(shrinkage=0.2).fit_transform(X)
+    M = CopulaMatrices(shrinkage=0.2).fit_transform(X)[:, np.newaxis]
     nt = NearestTemplate("riemann").fit(M, y)
     expected = _brute_loo(M, y, np.ones(len(y)), "riemann", 2.0, nt.block_weights_)
     np.testing.assert_allclose(nt.leave_one_out_distances(M, y), expected, rtol=1e-8)
@@ -410,15 +410,15 @@ def test_time_channel_matrices_hold_trends():
     """time_channel adds a last row of rank correlations with time."""
     X, _ = _dataset(n_per_class=2)
     M = CopulaMatrices(time_channel=True).fit_transform(X)
-    assert M.shape == (4, 1, 4, 4)
+    assert M.shape == (4, 4, 4)  # one block: (n, d, d)
     trend = spearmanr(X[0][:, 0], np.arange(len(X[0]))).statistic
-    assert M[0, 0, 3, 0] == pytest.approx(trend, abs=1e-12)
+    assert M[0, 3, 0] == pytest.approx(trend, abs=1e-12)
 
 
 def test_velocity_matrices_hold_position_velocity_copula():
     """velocity doubles the channels; the matrix mixes positions and diffs."""
     X, _ = _dataset(n_per_class=2)
     M = CopulaMatrices(velocity=True).fit_transform(X)
-    assert M.shape == (4, 1, 6, 6)
+    assert M.shape == (4, 6, 6)  # one block: (n, d, d)
     rho = spearmanr(X[0][1:, 0], np.diff(X[0][:, 2])).statistic
-    assert M[0, 0, 0, 5] == pytest.approx(rho, abs=1e-12)
+    assert M[0, 0, 5] == pytest.approx(rho, abs=1e-12)

@@ -456,3 +456,36 @@ def test_import_graph_follows_the_layers():
                 upward.append((module, dep))
     assert upward == []
     assert "features" not in _imports(root / "classification.py", "skcopula")
+
+
+def _frames(X, names):
+    return [pd.DataFrame(m, columns=names) for m in X]
+
+
+_REFIT_CASES = [
+    CopulaTemplateClassifier(alpha=10),
+    CopulaMatrices(),
+    MarginalQuantiles(),
+    DependenceFeatures(),
+    CopulaRecognizer(reject_rate=0.05, n_points=16),
+    OpenSetClassifier(CopulaTemplateClassifier()),
+    DistanceFusion([("a", CopulaTemplateClassifier())]),
+    TimeClusteringClassifier(random_state=0),
+]
+
+
+@pytest.mark.parametrize(
+    "estimator", _REFIT_CASES, ids=[type(e).__name__ for e in _REFIT_CASES]
+)
+def test_refit_on_other_channels_and_classes_leaves_nothing_stale(estimator):
+    """A refit on other channels (named, then not) and classes has exactly the
+    state of a fresh fit on them, and predicts as it does."""
+    X, y = _motion_data(n_channels=3)
+    X2, y2 = _motion_data(n_channels=4, n_frames=30)
+    y2 = np.array(["p", "q", "r"])[y2]
+    refitted = clone(estimator).fit(_frames(X, ["a", "b", "c"]), y).fit(X2, y2)
+    fresh = clone(estimator).fit(X2, y2)
+    assert sorted(vars(refitted)) == sorted(vars(fresh))
+    assert not hasattr(refitted, "feature_names_in_")
+    for a, b in zip(_outputs(refitted, X2), _outputs(fresh, X2), strict=True):
+        np.testing.assert_array_equal(a, b)

@@ -146,7 +146,9 @@ def test_grid_over_reject_rate_picks_a_rejecting_setting():
     """The issue's grid, scored by default, tunes the rejection (0.05 wins)."""
     from skcopula.datasets import make_hand_motions
 
-    X, y = make_hand_motions(n_subjects=1, n_repeats=10, random_state=0, return_X_y=True)
+    X, y = make_hand_motions(
+        n_subjects=1, n_repeats=10, random_state=0, return_X_y=True
+    )
     search = GridSearchCV(
         OpenSetClassifier(CopulaTemplateClassifier()),
         {"reject_rate": [0, 0.05, 0.2]},
@@ -349,7 +351,9 @@ def test_messages_print_plain_numbers():
         CopulaTemplateClassifier().fit(X, np.zeros(len(X), dtype=int))
     assert "np." not in str(info.value)
     with pytest.raises(ValueError) as info:
-        NearestTemplate().fit(X[:, :3], [0] * 8 + [1] * 8, sample_weight=[1] * 8 + [0] * 8)
+        NearestTemplate().fit(
+            X[:, :3], [0] * 8 + [1] * 8, sample_weight=[1] * 8 + [0] * 8
+        )
     assert "np." not in str(info.value) and "[1]" in str(info.value)
 
 
@@ -461,7 +465,5 @@ def test_recognizer_under_routing_fits_and_rejects(routing):
     X, y = _separable()
     model = CopulaRecognizer(reject_rate=0.05, n_points=16).fit(X, y)
     assert model.predict(X).shape == (len(X),)
-    result = cross_validate(
-        CopulaRecognizer(reject_rate=0.05, n_points=16), X, y, cv=2
-    )
+    result = cross_validate(CopulaRecognizer(reject_rate=0.05, n_points=16), X, y, cv=2)
     assert np.all(result["test_score"] > 0.5)

@@ -178,10 +178,11 @@ def test_recognizer_reject_rate_zero_rejects_nothing():
     assert np.all(CopulaRecognizer(reject_rate=0.0).fit(X, y).predict(X) == closed)
 
 
-def test_recognizer_unknown_score_without_reject_rate_raises(fitted):
-    """unknown_score needs a model fitted with reject_rate."""
+def test_recognizer_unknown_score_without_reject_rate_is_absent(fitted):
+    """A closed-set model has no unknown_score (available_if), not one that raises."""
     model, X, _ = fitted
-    with pytest.raises(AttributeError, match="reject_rate"):
+    assert not hasattr(model, "unknown_score")
+    with pytest.raises(AttributeError, match="unknown_score"):
         model.unknown_score(X)
 
 
@@ -260,7 +261,7 @@ def test_recognizer_invalid_parameters_raise(params, match):
 def test_recognizer_single_class_raises():
     """Training motions of one class are refused."""
     X, y = _data(n_classes=1)
-    with pytest.raises(ValueError, match="at least two classes"):
+    with pytest.raises(ValueError, match="at least 2 classes"):
         CopulaRecognizer().fit(X, y)
 
 

@@ -276,7 +276,9 @@ class CopulaTemplateClassifier(
         with np.errstate(divide="ignore", invalid="ignore"):
             ratio = least / self.thresholds_[nearest]
         # A zero threshold (a template of zeros): rejected if above it.
-        return np.where(self.thresholds_[nearest] > 0, ratio, np.where(least > 0, np.inf, 0.0))
+        return np.where(
+            self.thresholds_[nearest] > 0, ratio, np.where(least > 0, np.inf, 0.0)
+        )
 
     def leave_one_out_distances(self, X, y, sample_weight=None):
         """Distance of every training motion to its class template without it.

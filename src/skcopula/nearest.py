@@ -585,8 +585,7 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
         ]
         # The members whose leave-one-out distances take the weights.
         self._weighted = [
-            any(key.endswith("sample_weight") for key in params[name])
-            for name in names
+            any(key.endswith("sample_weight") for key in params[name]) for name in names
         ]
         self.named_estimators_ = dict(zip(names, self.estimators_, strict=True))
         self.classes_ = self.estimators_[0].classes_
@@ -611,6 +610,8 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
         for attr in ("n_features_in_", "feature_names_in_"):
             if hasattr(first, attr):
                 setattr(self, attr, getattr(first, attr))
+            elif attr in vars(self):  # not stale from a previous fit
+                delattr(self, attr)
         return self
 
     def _combine(self, parts):

@@ -69,6 +69,20 @@ class OpenSetMixin:
 
     An estimator using it defines ``_can_reject()`` (from the fitted state
     when fitted, else from the parameters) and ``unknown_label_``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula import CopulaTemplateClassifier
+    >>> rng = np.random.default_rng(0)
+    >>> X = rng.normal(size=(6, 30, 3))
+    >>> clf = CopulaTemplateClassifier(alpha=1e6).fit(X, [0, 0, 0, 1, 1, 1])
+    >>> clf.predict(X[:2])  # far beyond the tiny thresholds: rejected
+    array([-1, -1])
+    >>> clf.score(X[:2], [7, 7])  # motions of an unseen class, rejected: right
+    1.0
+    >>> hasattr(CopulaTemplateClassifier(), "unknown_score")
+    False
     """
 
     def score(self, X, y, sample_weight=None):
