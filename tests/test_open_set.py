@@ -357,6 +357,32 @@ def test_messages_print_plain_numbers():
     assert "np." not in str(info.value) and "[1]" in str(info.value)
 
 
+def test_parameter_messages_print_plain_numbers():
+    """A grid value from np.linspace is printed as 1.5, not np.float64(1.5)."""
+    X, y = _separable(n_classes=2)
+    with pytest.raises(ValueError, match=r"got 1\.5\.$"):
+        CopulaRecognizer(reject_rate=np.float64(1.5)).fit(X, y)
+    with pytest.raises(ValueError, match=r"unknown_label=0 is one"):
+        CopulaTemplateClassifier(alpha=10, unknown_label=np.int64(0)).fit(X, y)
+
+
+def test_unknown_auroc_of_a_closed_set_recognizer_falls_back():
+    """Without reject_rate the scorer falls back to the decision (no raise)."""
+    from sklearn.model_selection import cross_val_score
+
+    from skcopula.model_selection import unknown_auroc_scorer
+
+    X, y = _separable()
+    scores = cross_val_score(
+        CopulaRecognizer(n_points=16),
+        X,
+        y,
+        cv=HeldOutClassSplit(4, n_train=4),
+        scoring=unknown_auroc_scorer,
+    )
+    assert np.all((scores >= 0) & (scores <= 1))
+
+
 # ----------------------------------------------------------------------
 # pyriemann
 

@@ -42,6 +42,7 @@ __all__ = [
     "MotionInputMixin",
     "final_estimator",
     "fit_kwargs",
+    "shown",
     "through_steps",
     "validate_params",
 ]
@@ -178,3 +179,37 @@ def fit_kwargs(estimator, sample_weight):
     if isinstance(estimator, Pipeline):
         return {f"{estimator.steps[-1][0]}__sample_weight": sample_weight}
     return {"sample_weight": sample_weight}
+
+
+def shown(value):
+    """``value`` as a message prints it: numpy scalars as Python values.
+
+    numpy 2 writes the ``repr`` of its scalars with their type
+    (``np.float64(0.5)``); a message about a parameter or a label should say
+    ``0.5`` whether it came from a list or from ``np.linspace``.
+
+    Parameters
+    ----------
+    value : object
+        Any value.
+
+    Returns
+    -------
+    value : object
+        ``value.item()`` for a numpy scalar, ``value.tolist()`` for an
+        array, else ``value`` itself.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula._compat import shown
+    >>> f"got {shown(np.float64(0.5))!r}, {shown(np.array([1, 2]))!r}"
+    'got 0.5, [1, 2]'
+    """
+    import numpy as np
+
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    return value

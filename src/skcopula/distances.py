@@ -34,6 +34,7 @@ import math
 
 import numpy as np
 
+from ._compat import shown
 from ._sequences import motion_slices
 
 __all__ = [
@@ -101,7 +102,7 @@ def _check_t(t):
         and not isinstance(t, bool)
         and t >= 1
     ):
-        raise ValueError(f"t must be a real number >= 1 or inf; got {t!r}.")
+        raise ValueError(f"t must be a real number >= 1 or inf; got {shown(t)!r}.")
     return float(t)
 
 
@@ -197,7 +198,7 @@ def template_thresholds(P, alpha):
     """
     P = _as_stack(P, "P", finite=False, square=False)
     if not alpha > 0:
-        raise ValueError(f"alpha must be positive; got {alpha!r}.")
+        raise ValueError(f"alpha must be positive; got {shown(alpha)!r}.")
     return np.abs(P).sum(axis=(1, 2)) / alpha
 
 
@@ -230,7 +231,7 @@ def shrink(M, shrinkage):
     """
     arr = np.asarray(M, dtype=np.float64)
     if not 0.0 <= shrinkage <= 1.0:
-        raise ValueError(f"shrinkage must lie in [0, 1]; got {shrinkage!r}.")
+        raise ValueError(f"shrinkage must lie in [0, 1]; got {shown(shrinkage)!r}.")
     out = (1.0 - shrinkage) * arr
     diag = np.arange(arr.shape[-1])
     out[..., diag, diag] += shrinkage

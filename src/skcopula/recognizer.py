@@ -57,6 +57,7 @@ from sklearn.pipeline import Pipeline
 from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
+from ._compat import shown
 from ._persistence import VersionedPickleMixin
 from ._sequences import (
     channel_names,
@@ -931,14 +932,14 @@ class CopulaRecognizer(
     def _check_params(self):
         n = self.n_points
         if not isinstance(n, Integral) or isinstance(n, bool) or n < 5:
-            raise ValueError(f"n_points must be an integer >= 5; got {n!r}.")
+            raise ValueError(f"n_points must be an integer >= 5; got {shown(n)!r}.")
         c = self.cutoff
         if c is not None and (
             not isinstance(c, Real) or isinstance(c, bool) or not 0.0 < c < 1.0
         ):
             raise ValueError(
                 "cutoff must be None or a fraction of the Nyquist frequency in "
-                f"(0, 1); got {c!r}."
+                f"(0, 1); got {shown(c)!r}."
             )
         views = self._names(self.views, VIEWS, "views")
         experts = self._names(self.experts, EXPERTS, "experts")
@@ -955,7 +956,9 @@ class CopulaRecognizer(
         if r is not None and (
             not isinstance(r, Real) or isinstance(r, bool) or not 0.0 <= r < 1.0
         ):
-            raise ValueError(f"reject_rate must be None or in [0, 1); got {r!r}.")
+            raise ValueError(
+                f"reject_rate must be None or in [0, 1); got {shown(r)!r}."
+            )
         return views, experts, tuple(alphas.tolist())
 
     def fit(self, X, y):

@@ -12,6 +12,7 @@ from numbers import Integral, Real
 
 import numpy as np
 
+from ._compat import shown
 from ._segments import check_pyramid
 from .distances import METRICS, _weights, arithmetic_mean
 
@@ -269,7 +270,7 @@ def resolve_unknown_label(unknown_label, classes, *, can_reject=True):
                 label = f"{label}_"
     if can_reject and any(c == label for c in known):
         raise ValueError(
-            f"unknown_label={label!r} is one of the classes {known}; "
+            f"unknown_label={shown(label)!r} is one of the classes {known}; "
             "choose a label no training motion has."
         )
     return label
