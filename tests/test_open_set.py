@@ -86,6 +86,17 @@ def test_score_without_rejection_is_the_accuracy():
     assert model.score(X, y) == pytest.approx(np.mean(model.predict(X) == y))
 
 
+def test_score_at_rate_zero_with_a_class_as_unknown_label_is_the_accuracy():
+    """reject_rate=0 allows a class as unknown_label; its predictions are not
+    taken for rejections."""
+    X, y = _separable()
+    model = OpenSetClassifier(
+        CopulaTemplateClassifier(), reject_rate=0, unknown_label=0
+    )
+    model.fit(X, y)
+    assert model.score(X, y) == pytest.approx(np.mean(model.predict(X) == y))
+
+
 @pytest.mark.parametrize("estimator", _REJECTING, ids=_IDS)
 def test_predict_is_the_argmax_given_a_known_class(estimator):
     """predict_proba and decision_function are given a known class: predict

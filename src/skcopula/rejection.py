@@ -105,6 +105,8 @@ class OpenSetMixin:
         y = check_sequence_labels(y, _num_samples(X), estimator=self)
         y_pred = self.predict(X)
         label = self.unknown_label_ if self._can_reject() else None
+        if label is not None and label in self.classes_.tolist():
+            label = None  # allowed only where nothing is rejected (reject_rate=0)
         correct = open_set_correct(y, y_pred, self.classes_, label)
         return float(np.average(correct, weights=sample_weight))
 
