@@ -504,3 +504,24 @@ def test_recognizer_under_routing_fits_and_rejects(routing):
     assert model.predict(X).shape == (len(X),)
     result = cross_validate(CopulaRecognizer(reject_rate=0.05, n_points=16), X, y, cv=2)
     assert np.all(result["test_score"] > 0.5)
+
+
+def test_openset_routes_groups_to_its_inner_splitter(routing):
+    """groups reach a GroupKFold given as cv: no inner fold mixes a group."""
+    from sklearn.linear_model import LogisticRegression
+    from sklearn.model_selection import GroupKFold
+
+    rng = np.random.default_rng(0)
+    X = rng.normal(size=(40, 3)) + np.repeat([0.0, 3.0], 20)[:, None]
+    y = np.repeat([0, 1], 20)
+    groups = np.tile(np.arange(4), 10)
+    seen = []
+
+    class Spy(GroupKFold):
+        def split(self, X, y=None, groups=None):
+            seen.append(groups)
+            return super().split(X, y, groups)
+
+    model = OpenSetClassifier(LogisticRegression(), cv=Spy(4)).fit(X, y, groups=groups)
+    np.testing.assert_array_equal(seen[0], groups)
+    assert np.isfinite(model.held_out_scores_).all()

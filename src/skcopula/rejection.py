@@ -651,11 +651,11 @@ class OpenSetClassifier(
             )
         return scores
 
-    def _cross_validated_scores(self, X, y_encoded, fit_params):
+    def _cross_validated_scores(self, X, y_encoded, fit_params, split_params):
         """Held-out scores from an inner stratified cross-validation.
 
         ``fit_params`` are the wrapped estimator's (of all the motions),
-        indexed by every fold.
+        indexed by every fold; ``split_params`` the splitter's (``groups``).
         """
         n_classes = self.classes_.size
         counts = np.bincount(y_encoded, minlength=n_classes)
@@ -669,7 +669,7 @@ class OpenSetClassifier(
         with warnings.catch_warnings():
             # A class of one motion is expected here: it gets no score.
             warnings.filterwarnings("ignore", "The least populated class", Warning)
-            folds = list(cv.split(np.zeros(y_encoded.size), y_encoded))
+            folds = list(cv.split(np.zeros(y_encoded.size), y_encoded, **split_params))
         for train, test in folds:
             model = clone(self.estimator)
             model.fit(
@@ -763,38 +763,51 @@ class OpenSetClassifier(
         return S, (S if U is None else U)
 
     def _route_fit(self, sample_weight, fit_params):
-        """The wrapped estimator's fit parameters; the weights its final step gets.
+        """The wrapped estimator's fit parameters, the weights its final step
+        gets and the inner splitter's parameters.
 
         With metadata routing enabled (:func:`sklearn.set_config`), the
-        parameters the wrapped estimator requested (``set_fit_request``);
-        otherwise ``sample_weight`` for the final step, the old way.
+        parameters the wrapped estimator requested (``set_fit_request``) and
+        those a splitter given as ``cv`` requests (``groups`` for
+        ``GroupKFold``); otherwise ``sample_weight`` for the final step, the
+        old way.
         """
         if _routing_enabled():
             if sample_weight is not None:
                 fit_params = {"sample_weight": sample_weight, **fit_params}
             routed = process_routing(self, "fit", **fit_params)
             params = dict(routed.estimator.fit)
+            has_splitter = not isinstance(self.cv, Integral)
+            split = dict(routed.splitter.split) if has_splitter else {}
             final = final_estimator(self.estimator)
             wanted = get_routing_for_object(final).consumes("fit", ["sample_weight"])
-            return params, (sample_weight if wanted else None)
+            return params, (sample_weight if wanted else None), split
         _raise_for_params(fit_params, self, "fit")
-        return fit_kwargs(self.estimator, sample_weight), sample_weight
+        return fit_kwargs(self.estimator, sample_weight), sample_weight, {}
 
     def get_metadata_routing(self):
         """How ``fit`` routes metadata to the wrapped estimator.
 
         ``sample_weight`` and any other metadata the wrapped estimator (or a
         step of it) requests with ``set_fit_request`` reach its ``fit``, in
-        the inner folds too. See scikit-learn's metadata routing guide.
+        the inner folds too; a splitter given as ``cv`` gets what its
+        ``split`` requests (``groups``). See scikit-learn's metadata routing
+        guide.
 
         Returns
         -------
         routing : sklearn.utils.metadata_routing.MetadataRouter
         """
-        return MetadataRouter(owner=self).add(
+        router = MetadataRouter(owner=self).add(
             estimator=self.estimator,
             method_mapping=MethodMapping().add(caller="fit", callee="fit"),
         )
+        if not isinstance(self.cv, Integral):  # a splitter: groups and the like
+            router.add(
+                splitter=check_cv(self.cv, classifier=True),
+                method_mapping=MethodMapping().add(caller="fit", callee="split"),
+            )
+        return router
 
     @_fit_context(prefer_skip_nested_validation=False)
     def fit(self, X, y, sample_weight=None, **fit_params):
@@ -830,7 +843,9 @@ class OpenSetClassifier(
             X = np.asarray(X)
         if sample_weight is not None:
             sample_weight = np.asarray(sample_weight, dtype=np.float64)
-        inner_params, final_weights = self._route_fit(sample_weight, fit_params)
+        inner_params, final_weights, split_params = self._route_fit(
+            sample_weight, fit_params
+        )
         self.estimator_ = clone(self.estimator).fit(X, y, **inner_params)
         self.classes_ = np.asarray(self.estimator_.classes_)
         self.unknown_label_ = resolve_unknown_label(
@@ -845,7 +860,9 @@ class OpenSetClassifier(
         elif hasattr(final, "leave_one_out_distances"):
             held_out = self._leave_one_out_scores(X, y_encoded, final_weights)
         else:
-            held_out = self._cross_validated_scores(X, y_encoded, inner_params)
+            held_out = self._cross_validated_scores(
+                X, y_encoded, inner_params, split_params
+            )
         held_out = np.where(np.isfinite(held_out), held_out, np.nan)
         if sample_weight is not None:
             held_out[sample_weight <= 0] = np.nan
