@@ -7,6 +7,7 @@ job each compose: :class:`CopulaMatrices` and :class:`MarginalQuantiles`
 (motions to stacks of blocks), :class:`NearestTemplate` (nearest template of
 the stacks), :class:`DistanceFusion` (a sum of template distances) and
 :class:`OpenSetClassifier` (rejection at a stated false-rejection rate).
+:class:`MotionSpotter` finds the motions of a whole recording.
 :class:`CopulaRecognizer` is the recommended recogniser built from copula
 views. The paper's baselines are
 :class:`TimeClusteringClassifier`, :class:`GMMSequenceClassifier` and
@@ -18,6 +19,7 @@ views. The paper's baselines are
 from . import convert as convert
 from . import datasets as datasets
 from . import dependence as dependence
+from . import metrics as metrics
 from . import model_selection as model_selection
 from ._version import __version__
 from .baselines import (
@@ -34,6 +36,7 @@ from .nearest import DistanceFusion, NearestTemplate
 from .preprocessing import LowPassResampler
 from .recognizer import CopulaRecognizer
 from .rejection import OpenSetClassifier
+from .spotting import MotionSpotter
 from .streaming import StreamingRecognizer
 from .templates import pyramid_weights
 
@@ -48,6 +51,7 @@ __all__ = [
     "InvertedStratifiedKFold",
     "LowPassResampler",
     "MarginalQuantiles",
+    "MotionSpotter",
     "NearestTemplate",
     "OpenSetClassifier",
     "StreamingRecognizer",

@@ -797,6 +797,13 @@ class OpenSetClassifier(
             Higher is more unknown; above 1 means rejected (when
             ``reject_rate > 0``).
         """
+        return self._unknown_nearest(X)[0]
+
+    def _unknown_nearest(self, X):
+        """:meth:`unknown_score` and the index of every motion's nearest class.
+
+        One scoring of ``X`` for both (the spotter needs the two together).
+        """
         least, nearest = self._nearest(X)
         unit = self._unknown_units[nearest]
         offsets = self._unknown_offsets
@@ -806,7 +813,7 @@ class OpenSetClassifier(
         # A unit of zero (a threshold at the zero point): rejected if above it.
         flat = ~(unit > 0)
         above = least > offset
-        return np.where(flat, np.where(above, np.inf, 0.0), ratio)
+        return np.where(flat, np.where(above, np.inf, 0.0), ratio), nearest
 
     @available_if(_estimator_has("decision_function"))
     def decision_function(self, X):

@@ -1,9 +1,11 @@
-"""Datasets: a synthetic glove generator, readers and public-archive fetchers."""
+"""Datasets: a synthetic glove generator, whole-recording streams, readers and
+public-archive fetchers."""
 
 from ._fetchers import UEA_BASE_URL, fetch_uea, get_data_home
 from ._generator import CHANNELS, GRASPS, IN_HAND_MANIPULATIONS, make_hand_motions
 from ._loading import load_dataset, read_recordings
 from ._readers import read_trials, read_ts
+from ._streams import make_stream, read_annotated_recording, read_events
 
 __all__ = [
     "CHANNELS",
@@ -14,6 +16,9 @@ __all__ = [
     "get_data_home",
     "load_dataset",
     "make_hand_motions",
+    "make_stream",
+    "read_annotated_recording",
+    "read_events",
     "read_recordings",
     "read_trials",
     "read_ts",

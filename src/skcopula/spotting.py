@@ -1,0 +1,581 @@
+"""Spotting motions in a whole recording: where each starts and ends, and its label.
+
+:class:`MotionSpotter` is fitted on segmented motions (one motion per
+example, the ``X, y`` of every classifier of motions) and finds the motions
+of a long recording ``(n_frames, n_channels)`` that nobody has cut. Its
+method is a multi-scale window search:
+
+1. *Candidates.* Windows of a few lengths, the ``scales`` quantiles of the
+   training lengths, start every ``stride`` of their own length. The
+   classifier recognises every window with rejection: a window is a
+   candidate when the classifier does not reject it, its label is a trained
+   class (not the idle class, when examples of "nothing" were given), and
+   its length suits that class (the duration prior: within
+   ``duration_tolerance`` of the shortest and longest training motions of
+   the class). Its score is the margin to rejection, ``1 -
+   unknown_score``, or the largest class probability when the classifier
+   cannot reject.
+2. *Non-maximum suppression.* Candidates are taken best score first; a
+   candidate that overlaps one already taken by more than ``max_overlap``
+   of the shorter of the two is dropped (whatever its label).
+3. *Commitment.* A candidate taken in step 2 becomes an event ``delay``
+   frames after its end (the median training length by default): later
+   windows can no longer replace it. This makes the spotter causal, so
+   that :meth:`MotionSpotter.update` (online, frames in any chunks) and
+   :meth:`MotionSpotter.find_events` (a whole recording) give the same
+   events.
+
+The window scores are computed in batches: every window of one scale that
+the new frames complete is one view into the buffer
+(:func:`numpy.lib.stride_tricks.sliding_window_view`), scored by one call
+of the classifier.
+"""
+
+from numbers import Integral, Real
+
+import numpy as np
+import pandas as pd
+from numpy.lib.stride_tricks import sliding_window_view
+from sklearn.base import BaseEstimator, clone
+from sklearn.utils import check_random_state
+from sklearn.utils.validation import check_is_fitted
+
+from ._compat import final_estimator
+from ._sequences import check_sequence_labels, motion_lengths, validate_motions
+from .recognizer import CopulaRecognizer
+from .metrics import events_to_frames
+from .rejection import OpenSetClassifier
+from .templates import resolve_unknown_label
+
+__all__ = ["EVENT_COLUMNS", "MotionSpotter", "idle_windows"]
+
+#: Columns of an events table, in order.
+EVENT_COLUMNS = ("start", "end", "label", "score")
+
+
+def idle_windows(recording, events, lengths, n_windows, *, max_iou=0.25, random_state=None):
+    """Windows of a recording that are no motion, to train the idle class.
+
+    Windows of the given lengths at random starts whose intersection over
+    union with every event is below ``max_iou``: idle time, and the parts
+    of motions with the rest around them (which a window that is partly on
+    a motion shows). Fed to :meth:`MotionSpotter.fit` as ``idle``, they
+    teach the classifier what is not a motion.
+
+    Parameters
+    ----------
+    recording : array-like of shape (n_frames, n_channels)
+        An annotated recording (a training session, or a stream of the
+        training motions from :func:`skcopula.datasets.make_stream`).
+    events : DataFrame
+        Its events (``start``, ``end``).
+    lengths : sequence of int
+        Window lengths, drawn uniformly.
+    n_windows : int
+        Number of windows wanted (fewer when the draws run out: at most 20
+        tries a window).
+    max_iou : float, default=0.25
+        Largest intersection over union of a window with an event.
+    random_state : int, RandomState instance or None, default=None
+
+    Returns
+    -------
+    windows : list of ndarray
+        Each ``(length, n_channels)``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import pandas as pd
+    >>> from skcopula.spotting import idle_windows
+    >>> rec = np.arange(200.0)[:, None] * [1.0, -1.0]
+    >>> ev = pd.DataFrame({"start": [50], "end": [100], "label": ["a"]})
+    >>> w = idle_windows(rec, ev, [40], 5, random_state=0)
+    >>> len(w), w[0].shape
+    (5, (40, 2))
+    """
+    values = np.asarray(recording, dtype=np.float64)
+    lengths = np.asarray(lengths, dtype=np.intp).ravel()
+    rng = check_random_state(random_state)
+    starts = np.asarray(events["start"], dtype=np.int64)
+    ends = np.asarray(events["end"], dtype=np.int64)
+    out = []
+    for _ in range(20 * int(n_windows)):
+        if len(out) >= n_windows:
+            break
+        L = int(rng.choice(lengths))
+        if L > len(values):
+            continue
+        s = int(rng.randint(0, len(values) - L + 1))
+        inter = np.maximum(np.minimum(ends, s + L) - np.maximum(starts, s), 0)
+        union = (ends - starts) + L - inter
+        if starts.size and (inter / union).max() >= max_iou:
+            continue
+        out.append(values[s : s + L].copy())
+    return out
+
+
+class MotionSpotter(BaseEstimator):
+    """Find, label and delimit the motions of a whole recording.
+
+    Parameters
+    ----------
+    classifier : estimator or None, default=None
+        An unfitted classifier of motions, cloned and fitted in :meth:`fit`.
+        Best with rejection: :class:`~skcopula.CopulaRecognizer` with
+        ``reject_rate`` set, or any classifier in an
+        :class:`~skcopula.OpenSetClassifier`; a window it rejects is never
+        an event. A classifier without rejection needs ``predict_proba``
+        (then every window of a suitable length is a candidate and only the
+        suppression and the idle class keep the spotter quiet). None is
+        ``CopulaRecognizer(reject_rate=0.02)``.
+    scales : sequence of float, default=(0.1, 0.3, 0.5, 0.7, 0.9)
+        Window lengths, as quantiles in [0, 1] of the training lengths (the
+        same lengths counted once).
+    stride : float, default=0.1
+        Hop between the starts of consecutive windows, a fraction in (0, 1]
+        of the window length (at least one frame).
+    duration_tolerance : float, default=0.25
+        A window labelled ``c`` is a candidate when its length is within
+        ``[min_c / (1 + tol), max_c * (1 + tol)]``, ``min_c`` and ``max_c``
+        the shortest and longest training motions of class ``c``.
+    max_overlap : float, default=0.25
+        Two events may share at most this fraction of the shorter one, in
+        [0, 1).
+    delay : int or None, default=None
+        Frames after a candidate's end before it becomes an event (the
+        latency of :meth:`update`); None is the median training length.
+
+    Attributes
+    ----------
+    classifier_ : estimator
+        The fitted classifier (with the idle class when :meth:`fit` got
+        examples of "nothing").
+    classes_ : ndarray
+        The classes of motions (the idle class excluded).
+    unknown_label_ : int or str
+        Label of the frames outside every event in :meth:`predict_frames`.
+    idle_label_ : int or str or None
+        Label of the idle class in ``classifier_``, None without one.
+    n_features_in_ : int
+        Number of channels.
+    feature_names_in_ : ndarray of str
+        Channel names, when the training motions were DataFrames.
+    scales_ : ndarray of int
+        The window lengths, increasing.
+    hops_ : ndarray of int
+        Hop of each scale.
+    duration_range_ : dict
+        ``label -> (shortest, longest)`` admitted window length.
+    delay_ : int
+        The resolved ``delay``.
+    min_length_ : int
+        The shortest training motion: a recording must be at least as long.
+
+    See Also
+    --------
+    skcopula.StreamingRecognizer : A fixed sliding window, labelled at every hop.
+    skcopula.metrics.event_scores : Precision, recall and F1 over events.
+
+    Notes
+    -----
+    Latency of :meth:`update`: the event of a motion that ends at frame
+    ``e`` (exclusive) is returned by the call whose frames reach the first
+    decision time at or after ``e' + delay_``, ``e'`` the end of the window
+    that became the event; decision times are the multiples of the
+    smallest hop. The ``emitted`` column of the events gives that time.
+    Costs: about ``sum(1 / stride)`` window recognitions per frame of the
+    shortest scale's length, batched per scale.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula import CopulaRecognizer
+    >>> from skcopula.spotting import MotionSpotter
+    >>> rng = np.random.default_rng(0)
+    >>> def motion(k, n=60):
+    ...     t = np.linspace(0, 1, n)[:, None]
+    ...     return np.sin(2 * np.pi * (k + 1) * t + [0, 1, 2]) + 0.05 * rng.normal(size=(n, 3))
+    >>> X = [motion(k, int(rng.integers(50, 70))) for k in (0, 1, 2) for _ in range(8)]
+    >>> y = np.repeat(["a", "b", "c"], 8)
+    >>> spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.05)).fit(X, y)
+    >>> rest = np.zeros((80, 3)) + 0.01 * rng.normal(size=(80, 3))
+    >>> recording = np.vstack([rest, motion(1), rest, motion(2), rest])
+    >>> spotter.find_events(recording)[["start", "end", "label"]]  # doctest: +SKIP
+       start  end label
+    0     80  140     b
+    1    220  280     c
+    """
+
+    def __init__(
+        self,
+        classifier=None,
+        *,
+        scales=(0.1, 0.3, 0.5, 0.7, 0.9),
+        stride=0.1,
+        duration_tolerance=0.25,
+        max_overlap=0.25,
+        delay=None,
+    ):
+        self.classifier = classifier
+        self.scales = scales
+        self.stride = stride
+        self.duration_tolerance = duration_tolerance
+        self.max_overlap = max_overlap
+        self.delay = delay
+
+    # ------------------------------------------------------------------
+    # fit
+
+    def _check_params(self):
+        try:
+            q = np.asarray(self.scales, dtype=np.float64).ravel()
+        except (TypeError, ValueError):
+            q = np.array([])
+        if q.size == 0 or not np.all((q >= 0) & (q <= 1)):
+            raise ValueError(
+                "scales must be a non-empty sequence of quantiles in [0, 1] of the "
+                f"training lengths; got {self.scales!r}."
+            )
+        for name, low, high, closed in (
+            ("stride", 0.0, 1.0, True),
+            ("duration_tolerance", 0.0, np.inf, False),
+            ("max_overlap", 0.0, 1.0, False),
+        ):
+            v = getattr(self, name)
+            ok = isinstance(v, Real) and not isinstance(v, bool) and np.isfinite(v)
+            if name == "stride":
+                ok = ok and low < v <= high
+            elif name == "max_overlap":
+                ok = ok and low <= v < high
+            else:
+                ok = ok and v >= low
+            if not ok:
+                what = {
+                    "stride": "a fraction in (0, 1]",
+                    "duration_tolerance": "a number >= 0",
+                    "max_overlap": "a fraction in [0, 1)",
+                }[name]
+                raise ValueError(f"{name} must be {what}; got {v!r}.")
+        d = self.delay
+        if d is not None and (not isinstance(d, Integral) or isinstance(d, bool) or d < 0):
+            raise ValueError(f"delay must be None or an integer >= 0; got {d!r}.")
+        return q
+
+    def fit(self, X, y, idle=None):
+        """Fit the classifier on segmented motions and set the window scales.
+
+        Parameters
+        ----------
+        X : collection of motions
+            Segmented training motions (see the data contract).
+        y : array-like of shape (n_motions,)
+            Their labels.
+        idle : collection of motions or None, default=None
+            Examples of "nothing" (idle time, other movement): they train
+            one more class, ``idle_label_``, whose windows are never events.
+            They do not set the window scales.
+
+        Returns
+        -------
+        self : MotionSpotter
+        """
+        q = self._check_params()
+        motions = validate_motions(self, X, reset=True)
+        y = check_sequence_labels(y, len(motions))
+        lengths = motion_lengths(motions)
+        classes = np.unique(y)
+        self.classes_ = classes
+        base = (
+            CopulaRecognizer(reject_rate=0.02)
+            if self.classifier is None
+            else self.classifier
+        )
+        X_fit, y_fit = list(motions), y
+        self.idle_label_ = None
+        if idle is not None:
+            idle_motions = validate_motions(self, idle, reset=False, name="idle")
+            self.idle_label_ = resolve_unknown_label("auto", classes)
+            if isinstance(self.idle_label_, str):
+                self.idle_label_ = self.idle_label_.replace("unknown", "idle")
+            X_fit = X_fit + list(idle_motions)
+            y_fit = np.concatenate(
+                [y.astype(object), np.full(len(idle_motions), self.idle_label_, object)]
+            )
+            if classes.dtype.kind in "iufb":
+                y_fit = y_fit.astype(np.int64)
+        if hasattr(motions, "ndim"):
+            X_fit = np.asarray(X_fit) if idle is None else X_fit
+        names = getattr(self, "feature_names_in_", None)
+        if names is not None:
+            X_fit = [pd.DataFrame(np.asarray(m), columns=names) for m in X_fit]
+        self.classifier_ = clone(base).fit(X_fit, y_fit)
+        final = final_estimator(self.classifier_)
+        self._open_set = self._rejection_piece(self.classifier_)
+        if self._open_set is None and not hasattr(self.classifier_, "predict_proba"):
+            raise TypeError(
+                f"classifier {type(final).__name__} can neither reject motions "
+                "(unknown_score, as CopulaRecognizer(reject_rate=...) or "
+                "OpenSetClassifier) nor give probabilities (predict_proba); the "
+                "spotter needs one of them to score windows."
+            )
+        self._classifier_classes = np.asarray(self.classifier_.classes_)
+        self.unknown_label_ = getattr(
+            self.classifier_, "unknown_label_", resolve_unknown_label("auto", classes)
+        )
+        scales = np.unique(
+            np.maximum(2, np.round(np.quantile(lengths, q)).astype(np.intp))
+        )
+        self.scales_ = scales
+        self.hops_ = np.maximum(1, np.round(self.stride * scales).astype(np.intp))
+        tol = 1.0 + self.duration_tolerance
+        self.duration_range_ = {
+            c: (lengths[y == c].min() / tol, lengths[y == c].max() * tol)
+            for c in classes.tolist()
+        }
+        self.min_length_ = int(lengths.min())
+        self.delay_ = int(np.median(lengths)) if self.delay is None else int(self.delay)
+        self.reset()
+        return self
+
+    @staticmethod
+    def _rejection_piece(classifier):
+        """The :class:`OpenSetClassifier` that rejects for ``classifier``, or None."""
+        if isinstance(classifier, OpenSetClassifier):
+            return classifier
+        piece = getattr(classifier, "open_set_", None)
+        return piece if isinstance(piece, OpenSetClassifier) else None
+
+    # ------------------------------------------------------------------
+    # input
+
+    def _check_recording(self, recording, name="recording"):
+        """The recording as a float ``(n_frames, n_channels)`` array."""
+        check_is_fitted(self, "classifier_")
+        names = getattr(self, "feature_names_in_", None)
+        if isinstance(recording, pd.DataFrame):
+            columns = [str(c) for c in recording.columns]
+            if names is not None and columns != list(names):
+                missing = [c for c in names if c not in columns]
+                extra = [c for c in columns if c not in set(names)]
+                if missing or extra:
+                    raise ValueError(
+                        f"{name} has other channels than the model: missing "
+                        f"{missing}, not in the model {extra}."
+                    )
+                recording = recording[list(names)]
+            values = recording.to_numpy(dtype=np.float64)
+        else:
+            try:
+                values = np.asarray(recording, dtype=np.float64)
+            except (TypeError, ValueError) as exc:
+                raise TypeError(
+                    f"{name} must be a 2-D numeric array or DataFrame (n_frames, "
+                    f"n_channels); got {type(recording).__name__}."
+                ) from exc
+        if values.ndim == 1 and values.size == self.n_features_in_:
+            values = values[np.newaxis]
+        if values.ndim != 2 or values.shape[1] != self.n_features_in_:
+            raise ValueError(
+                f"{name} must have shape (n_frames, {self.n_features_in_}) (the "
+                f"model's channels); got {values.shape}."
+            )
+        bad = ~np.isfinite(values).all(axis=1)
+        if bad.any():
+            raise ValueError(
+                f"{name} has NaN or infinite values in {int(bad.sum())} frame(s), "
+                f"the first at frame {int(np.flatnonzero(bad)[0])}."
+            )
+        return values
+
+    # ------------------------------------------------------------------
+    # window scores
+
+    def _score_windows(self, W):
+        """Label index, score and acceptance of windows ``W`` (n, L, m)."""
+        if self._open_set is not None:
+            unknown, nearest = self._open_set._unknown_nearest(W)
+            accepted = unknown <= 1.0
+            return nearest, 1.0 - unknown, accepted
+        proba = np.asarray(self.classifier_.predict_proba(W))
+        nearest = proba.argmax(axis=1)
+        return nearest, proba[np.arange(len(proba)), nearest], np.ones(len(W), bool)
+
+    def _candidates(self, buffer, offset, first_end, last_end):
+        """Candidates of the windows ending in ``(first_end, last_end]``.
+
+        ``buffer`` holds the frames from ``offset`` on; windows of scale
+        ``L`` start at multiples of its hop.
+        """
+        rows = []
+        for L, hop in zip(self.scales_.tolist(), self.hops_.tolist()):
+            # starts s (multiples of hop) with first_end < s + L <= last_end
+            s0 = max(first_end - L + 1, 0)
+            s0 = -(-s0 // hop) * hop
+            starts = np.arange(s0, last_end - L + 1, hop)
+            if starts.size == 0:
+                continue
+            view = sliding_window_view(buffer, L, axis=0)  # (n, m, L)
+            W = view[starts - offset].transpose(0, 2, 1)
+            index, score, accepted = self._score_windows(np.ascontiguousarray(W))
+            labels = self._classifier_classes[index]
+            for s, lab, sc, ok in zip(starts.tolist(), labels, score, accepted):
+                if not ok or (self.idle_label_ is not None and lab == self.idle_label_):
+                    continue
+                lo, hi = self.duration_range_[lab]
+                if lo <= L <= hi:
+                    rows.append((s, s + L, lab, float(sc)))
+        return rows
+
+    # ------------------------------------------------------------------
+    # decoding
+
+    def _conflict(self, a, b):
+        inter = min(a[1], b[1]) - max(a[0], b[0])
+        return inter > self.max_overlap * min(a[1] - a[0], b[1] - b[0])
+
+    def _decide(self, now, final=False):
+        """Commit the candidates taken whose end is ``delay_`` frames before ``now``."""
+        pool = sorted(self._pool, key=lambda c: -c[3])
+        taken = []
+        for c in pool:
+            if any(self._conflict(c, k) for k in self._recent):
+                continue
+            if any(self._conflict(c, k) for k in taken):
+                continue
+            taken.append(c)
+        committed = [c for c in taken if final or c[1] + self.delay_ <= now]
+        if not committed:
+            self._pool = pool
+            return []
+        self._recent.extend(committed)
+        horizon = now - 2 * int(self.scales_[-1]) - self.delay_
+        self._recent = [k for k in self._recent if k[1] > horizon]
+        self._pool = [
+            c
+            for c in pool
+            if c not in committed and not any(self._conflict(c, k) for k in committed)
+        ]
+        return [(*c, now) for c in committed]
+
+    def reset(self):
+        """Start a new stream: forget the frames and candidates of :meth:`update`.
+
+        Returns
+        -------
+        self : MotionSpotter
+        """
+        check_is_fitted(self, "classifier_")
+        self._buffer = np.empty((0, self.n_features_in_))
+        self._offset = 0  # stream index of the buffer's first frame
+        self._pool = []
+        self._recent = []
+        self.n_seen_ = 0
+        return self
+
+    def _table(self, rows):
+        frame = pd.DataFrame(rows, columns=[*EVENT_COLUMNS, "emitted"])
+        frame = frame.sort_values("start", kind="stable").reset_index(drop=True)
+        return frame.astype({"start": np.int64, "end": np.int64, "emitted": np.int64})
+
+    def update(self, frames):
+        """Feed the next frames of a stream; return the events that closed.
+
+        Parameters
+        ----------
+        frames : array-like of shape (n_frames, n_channels) or (n_channels,)
+            The next frames, in time order (any number at a time).
+
+        Returns
+        -------
+        events : DataFrame
+            Columns ``start``, ``end`` (stream frame indices, end exclusive),
+            ``label``, ``score`` and ``emitted`` (frames seen when the event
+            closed), one row per event closed by these frames.
+        """
+        check_is_fitted(self, "classifier_")
+        new = self._check_recording(frames, name="frames")
+        first_end = self.n_seen_
+        buffer = np.concatenate([self._buffer, new]) if len(self._buffer) else new
+        self.n_seen_ += len(new)
+        rows = []
+        if self.n_seen_ >= self.scales_[0]:
+            cands = self._candidates(buffer, self._offset, first_end, self.n_seen_)
+            cands.sort(key=lambda c: c[1])
+            tick = int(self.hops_.min())
+            times = range((first_end // tick + 1) * tick, self.n_seen_ + 1, tick)
+            i = 0
+            for now in times:
+                while i < len(cands) and cands[i][1] <= now:
+                    self._pool.append(cands[i])
+                    i += 1
+                if any(c[1] + self.delay_ <= now for c in self._pool):
+                    rows.extend(self._decide(now))
+            self._pool.extend(cands[i:])
+        keep = int(self.scales_[-1])
+        self._buffer = buffer[-keep:]
+        self._offset = self.n_seen_ - len(self._buffer)
+        return self._table(rows)
+
+    def flush(self):
+        """End the stream: return the events still open, then :meth:`reset`.
+
+        Returns
+        -------
+        events : DataFrame
+            As :meth:`update`; ``emitted`` is the number of frames seen.
+        """
+        check_is_fitted(self, "classifier_")
+        rows = self._decide(self.n_seen_, final=True)
+        self.reset()
+        return self._table(rows)
+
+    def find_events(self, recording):
+        """The events of a whole recording.
+
+        The same events as :meth:`update` fed the recording (in any chunks)
+        followed by :meth:`flush`; the online state is left untouched.
+
+        Parameters
+        ----------
+        recording : array-like or DataFrame of shape (n_frames, n_channels)
+            A whole recording; with column names, matched to the model's
+            channels by name.
+
+        Returns
+        -------
+        events : DataFrame
+            Columns ``start``, ``end`` (frame indices, end exclusive),
+            ``label``, ``score`` (margin to rejection, or the class
+            probability) and ``emitted`` (the frame at which the online
+            spotter would have closed the event), sorted by ``start``.
+        """
+        values = self._check_recording(recording)
+        if len(values) < self.min_length_:
+            raise ValueError(
+                f"recording has {len(values)} frames, fewer than the shortest "
+                f"training motion ({self.min_length_} frames)."
+            )
+        state = (self._buffer, self._offset, self._pool, self._recent, self.n_seen_)
+        try:
+            self.reset()
+            found = self.update(values)
+            rest = self._decide(self.n_seen_, final=True)
+            events = pd.concat([found, self._table(rest)], ignore_index=True)
+        finally:
+            self._buffer, self._offset, self._pool, self._recent, self.n_seen_ = state
+        return events.sort_values("start", kind="stable").reset_index(drop=True)
+
+    def predict_frames(self, recording):
+        """The label of every frame: its event's, ``unknown_label_`` elsewhere.
+
+        Parameters
+        ----------
+        recording : array-like or DataFrame of shape (n_frames, n_channels)
+
+        Returns
+        -------
+        labels : ndarray of shape (n_frames,)
+        """
+        events = self.find_events(recording)
+        return events_to_frames(events, len(recording), self.unknown_label_)
