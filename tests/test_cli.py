@@ -476,3 +476,51 @@ def test_cli_failed_run_leaves_no_empty_out_folder(tmp_path, capsys):
         main(["benchmark", "--dataset", str(tmp_path / "nope"), "--out", str(out)])
     assert not out.exists()
     assert "unknown dataset" in capsys.readouterr().err
+
+
+def test_cli_spot_writes_events_and_refuses_overwrite(tmp_path, capsys):
+    """``skcopula spot`` writes one row per event of every recording; no overwrite."""
+    from skcopula import CopulaRecognizer, MotionSpotter
+    from skcopula.persistence import save_model
+
+    rng = np.random.default_rng(0)
+
+    def motion(k):
+        n = int(rng.integers(50, 70))
+        t = np.linspace(0, 1, n)[:, None]
+        return np.sin(2 * np.pi * (k + 1) * t + [0.0, 1.0, 2.0]) + 0.05 * rng.normal(
+            size=(n, 3)
+        )
+
+    X = [motion(k) for k in range(3) for _ in range(8)]
+    y = np.repeat(np.array(["a", "b", "c"]), 8)
+    spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.02)).fit(X, y)
+    model = save_model(spotter, tmp_path / "spotter.skops")
+    recording = np.vstack([motion(1), np.tile(X[0][-1], (60, 1)), motion(2)])
+    path = tmp_path / "rec.csv"
+    np.savetxt(path, recording, delimiter=",")
+    out = tmp_path / "events.csv"
+    assert main(["spot", "--model", str(model), str(path), "--out", str(out)]) == 0
+    events = pd.read_csv(out)
+    assert list(events.columns) == ["file", "start", "end", "label", "score"]
+    expected = spotter.find_events(recording)
+    assert events["start"].tolist() == expected["start"].tolist()
+    assert events["label"].tolist() == expected["label"].tolist()
+    with pytest.raises(SystemExit):
+        main(["spot", "--model", str(model), str(path), "--out", str(out)])
+    assert "exists; pass --force" in capsys.readouterr().err
+
+
+def test_cli_spot_refuses_a_model_that_is_no_spotter(tmp_path, capsys):
+    """A saved classifier is not a spotter: a usage error naming its type."""
+    from skcopula import CopulaTemplateClassifier
+    from skcopula.persistence import save_model
+
+    rng = np.random.default_rng(0)
+    clf = CopulaTemplateClassifier().fit(rng.normal(size=(4, 20, 2)), [0, 0, 1, 1])
+    model = save_model(clf, tmp_path / "clf.skops")
+    path = tmp_path / "rec.csv"
+    np.savetxt(path, rng.normal(size=(50, 2)), delimiter=",")
+    with pytest.raises(SystemExit):
+        main(["spot", "--model", str(model), str(path)])
+    assert "not a MotionSpotter" in capsys.readouterr().err

@@ -331,7 +331,7 @@ def test_set_params_after_fit_changes_no_output(estimator, data):
 LAYERS = {
     0: {"_version", "_compat", "exceptions", "_persistence"},
     1: {"_sequences", "convert"},
-    2: {"dependence", "marginals", "_segments", "distances", "templates"},
+    2: {"dependence", "marginals", "_segments", "distances", "templates", "metrics"},
     3: {
         "preprocessing",
         "classification",
@@ -342,7 +342,7 @@ LAYERS = {
         "recognizer",
         "baselines",
     },
-    4: {"streaming", "model_selection", "persistence", "datasets"},
+    4: {"streaming", "spotting", "model_selection", "persistence", "datasets"},
     5: {"experiments", "__main__"},
 }
 

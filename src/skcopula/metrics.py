@@ -191,7 +191,11 @@ def match_events(true_events, found_events, *, iou=0.5):
 
 def _counts(true_events, found_events, iou):
     n_match = len(match_events(true_events, found_events, iou=iou))
-    return n_match, len(np.asarray(found_events["start"])), int(_known(true_events).sum())
+    return (
+        n_match,
+        len(np.asarray(found_events["start"])),
+        int(_known(true_events).sum()),
+    )
 
 
 def _prf(n_match, n_found, n_true):
@@ -236,7 +240,7 @@ def event_scores(true_events, found_events, *, iou=0.5):
 def _idle_mask(true_events, n_frames):
     ts, te, _ = _columns(true_events, "true_events")
     busy = np.zeros(int(n_frames), dtype=bool)
-    for s, e in zip(ts, te):
+    for s, e in zip(ts, te, strict=True):
         busy[s:e] = True
     return ~busy
 
@@ -247,7 +251,7 @@ def _false_alarms(true_events, found_events, n_frames, iou):
     matched = set(match_events(true_events, found_events, iou=iou)[:, 1].tolist())
     cum = np.concatenate([[0], np.cumsum(idle)])
     count = 0
-    for i, (s, e) in enumerate(zip(fs, fe)):
+    for i, (s, e) in enumerate(zip(fs, fe, strict=True)):
         s, e = max(int(s), 0), min(int(e), int(n_frames))
         on_idle = cum[e] - cum[s] if e > s else 0
         if i not in matched and 2 * on_idle >= int(fe[i] - fs[i]):
@@ -403,16 +407,14 @@ def frame_accuracy(true_events, found_events, n_frames, *, unknown_label=None):
     _columns(found_events, "found_events")
     known = _known(true_events)
     truth = np.full(int(n_frames), unknown_label, dtype=object)
-    for s, e, lab, k in zip(ts, te, tl, known):
+    for s, e, lab, k in zip(ts, te, tl, known, strict=True):
         if k:
             truth[s:e] = lab
     found = events_to_frames(found_events, n_frames, unknown_label).astype(object)
     return float(np.mean(truth == found)) if n_frames else float("nan")
 
 
-def spotting_report(
-    true_events, found_events, n_frames, *, frame_rate=100.0, iou=0.5
-):
+def spotting_report(true_events, found_events, n_frames, *, frame_rate=100.0, iou=0.5):
     """Every event score of one recording, as a dict.
 
     Keys: ``precision``, ``recall``, ``f1``, ``false_alarms`` (count),
@@ -420,6 +422,21 @@ def spotting_report(
     ``mean_delay`` (frames), ``frame_accuracy``, and the counts
     ``n_matches``, ``n_found``, ``n_true`` (known true events) so that
     recordings can be pooled.
+
+    Parameters
+    ----------
+    true_events, found_events : DataFrame
+        Events tables.
+    n_frames : int
+        Length of the recording.
+    frame_rate : float, default=100.0
+        Frames per second (Hz).
+    iou : float in (0, 1], default=0.5
+        Least intersection over union of a match.
+
+    Returns
+    -------
+    report : dict
 
     Examples
     --------
@@ -458,15 +475,35 @@ def event_f1_scorer(spotter, recordings, true_events):
     recordings, ``true_events`` the list of their events tables; the
     matches, found and true events are summed before the F1 is taken.
 
+    Parameters
+    ----------
+    spotter : MotionSpotter
+        A fitted spotter (anything with ``find_events``).
+    recordings : list of array-like
+        The recordings.
+    true_events : list of DataFrame
+        Their true events, in the same order.
+
     Returns
     -------
     f1 : float
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from skcopula.metrics import event_f1_scorer
+    >>> class Fixed:  # a stand-in spotter that finds the true events
+    ...     def find_events(self, recording):
+    ...         return pd.DataFrame({"start": [0], "end": [9], "label": ["a"]})
+    >>> truth = pd.DataFrame({"start": [0], "end": [10], "label": ["a"]})
+    >>> event_f1_scorer(Fixed(), [None], [truth])
+    1.0
     """
     if len(recordings) != len(true_events):
         raise ValueError(
             f"got {len(recordings)} recordings and {len(true_events)} events tables."
         )
     totals = np.zeros(3, dtype=np.int64)
-    for recording, truth in zip(recordings, true_events):
+    for recording, truth in zip(recordings, true_events, strict=True):
         totals += _counts(truth, spotter.find_events(recording), 0.5)
     return _prf(*totals.tolist())[2]

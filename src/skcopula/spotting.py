@@ -42,8 +42,8 @@ from sklearn.utils.validation import check_is_fitted
 
 from ._compat import final_estimator
 from ._sequences import check_sequence_labels, motion_lengths, validate_motions
-from .recognizer import CopulaRecognizer
 from .metrics import events_to_frames
+from .recognizer import CopulaRecognizer
 from .rejection import OpenSetClassifier
 from .templates import resolve_unknown_label
 
@@ -53,7 +53,9 @@ __all__ = ["EVENT_COLUMNS", "MotionSpotter", "idle_windows"]
 EVENT_COLUMNS = ("start", "end", "label", "score")
 
 
-def idle_windows(recording, events, lengths, n_windows, *, max_iou=0.25, random_state=None):
+def idle_windows(
+    recording, events, lengths, n_windows, *, max_iou=0.25, random_state=None
+):
     """Windows of a recording that are no motion, to train the idle class.
 
     Windows of the given lengths at random starts whose intersection over
@@ -104,7 +106,7 @@ def idle_windows(recording, events, lengths, n_windows, *, max_iou=0.25, random_
         if len(out) >= n_windows:
             break
         L = int(rng.choice(lengths))
-        if L > len(values):
+        if len(values) < L:
             continue
         s = int(rng.randint(0, len(values) - L + 1))
         inter = np.maximum(np.minimum(ends, s + L) - np.maximum(starts, s), 0)
@@ -129,7 +131,7 @@ class MotionSpotter(BaseEstimator):
         (then every window of a suitable length is a candidate and only the
         suppression and the idle class keep the spotter quiet). None is
         ``CopulaRecognizer(reject_rate=0.02)``.
-    scales : sequence of float, default=(0.1, 0.3, 0.5, 0.7, 0.9)
+    scales : sequence of float, default=(0.1, 0.5, 0.9)
         Window lengths, as quantiles in [0, 1] of the training lengths (the
         same lengths counted once).
     stride : float, default=0.1
@@ -144,7 +146,7 @@ class MotionSpotter(BaseEstimator):
         [0, 1).
     delay : int or None, default=None
         Frames after a candidate's end before it becomes an event (the
-        latency of :meth:`update`); None is the median training length.
+        latency of :meth:`update`); None is half the median training length.
 
     Attributes
     ----------
@@ -211,7 +213,7 @@ class MotionSpotter(BaseEstimator):
         self,
         classifier=None,
         *,
-        scales=(0.1, 0.3, 0.5, 0.7, 0.9),
+        scales=(0.1, 0.5, 0.9),
         stride=0.1,
         duration_tolerance=0.25,
         max_overlap=0.25,
@@ -237,7 +239,7 @@ class MotionSpotter(BaseEstimator):
                 "scales must be a non-empty sequence of quantiles in [0, 1] of the "
                 f"training lengths; got {self.scales!r}."
             )
-        for name, low, high, closed in (
+        for name, low, high, _ in (
             ("stride", 0.0, 1.0, True),
             ("duration_tolerance", 0.0, np.inf, False),
             ("max_overlap", 0.0, 1.0, False),
@@ -258,7 +260,9 @@ class MotionSpotter(BaseEstimator):
                 }[name]
                 raise ValueError(f"{name} must be {what}; got {v!r}.")
         d = self.delay
-        if d is not None and (not isinstance(d, Integral) or isinstance(d, bool) or d < 0):
+        if d is not None and (
+            not isinstance(d, Integral) or isinstance(d, bool) or d < 0
+        ):
             raise ValueError(f"delay must be None or an integer >= 0; got {d!r}.")
         return q
 
@@ -317,7 +321,8 @@ class MotionSpotter(BaseEstimator):
                 f"classifier {type(final).__name__} can neither reject motions "
                 "(unknown_score, as CopulaRecognizer(reject_rate=...) or "
                 "OpenSetClassifier) nor give probabilities (predict_proba); the "
-                "spotter needs one of them to score windows."
+                "spotter needs one of them to score windows (wrap it in "
+                "OpenSetClassifier for rejection)."
             )
         self._classifier_classes = np.asarray(self.classifier_.classes_)
         self.unknown_label_ = getattr(
@@ -334,7 +339,9 @@ class MotionSpotter(BaseEstimator):
             for c in classes.tolist()
         }
         self.min_length_ = int(lengths.min())
-        self.delay_ = int(np.median(lengths)) if self.delay is None else int(self.delay)
+        self.delay_ = (
+            int(np.median(lengths)) // 2 if self.delay is None else int(self.delay)
+        )
         self.reset()
         return self
 
@@ -408,7 +415,7 @@ class MotionSpotter(BaseEstimator):
         ``L`` start at multiples of its hop.
         """
         rows = []
-        for L, hop in zip(self.scales_.tolist(), self.hops_.tolist()):
+        for L, hop in zip(self.scales_.tolist(), self.hops_.tolist(), strict=True):
             # starts s (multiples of hop) with first_end < s + L <= last_end
             s0 = max(first_end - L + 1, 0)
             s0 = -(-s0 // hop) * hop
@@ -419,7 +426,9 @@ class MotionSpotter(BaseEstimator):
             W = view[starts - offset].transpose(0, 2, 1)
             index, score, accepted = self._score_windows(np.ascontiguousarray(W))
             labels = self._classifier_classes[index]
-            for s, lab, sc, ok in zip(starts.tolist(), labels, score, accepted):
+            for s, lab, sc, ok in zip(
+                starts.tolist(), labels, score, accepted, strict=True
+            ):
                 if not ok or (self.idle_label_ is not None and lab == self.idle_label_):
                     continue
                 lo, hi = self.duration_range_[lab]
@@ -436,11 +445,18 @@ class MotionSpotter(BaseEstimator):
 
     def _decide(self, now, final=False):
         """Commit the candidates taken whose end is ``delay_`` frames before ``now``."""
-        pool = sorted(self._pool, key=lambda c: -c[3])
+        # A candidate in conflict with an event is dropped for good (before
+        # the old events are forgotten below).
+        pool = sorted(
+            (
+                c
+                for c in self._pool
+                if not any(self._conflict(c, k) for k in self._recent)
+            ),
+            key=lambda c: -c[3],
+        )
         taken = []
         for c in pool:
-            if any(self._conflict(c, k) for k in self._recent):
-                continue
             if any(self._conflict(c, k) for k in taken):
                 continue
             taken.append(c)
@@ -476,7 +492,14 @@ class MotionSpotter(BaseEstimator):
     def _table(self, rows):
         frame = pd.DataFrame(rows, columns=[*EVENT_COLUMNS, "emitted"])
         frame = frame.sort_values("start", kind="stable").reset_index(drop=True)
-        return frame.astype({"start": np.int64, "end": np.int64, "emitted": np.int64})
+        return frame.astype(
+            {
+                "start": np.int64,
+                "end": np.int64,
+                "score": np.float64,
+                "emitted": np.int64,
+            }
+        )
 
     def update(self, frames):
         """Feed the next frames of a stream; return the events that closed.

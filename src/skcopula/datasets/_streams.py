@@ -1,7 +1,7 @@
 """Whole recordings with their events: a stream builder and a reader."""
 
 import csv
-from numbers import Integral, Real
+from numbers import Real
 from pathlib import Path
 
 import numpy as np
@@ -99,7 +99,7 @@ def make_stream(
     labels = check_sequence_labels(y, len(motions))
     items = [
         (np.asarray(m, dtype=np.float64), lab, True, i)
-        for i, (m, lab) in enumerate(zip(motions, labels))
+        for i, (m, lab) in enumerate(zip(motions, labels, strict=True))
     ]
     if X_novel is not None:
         if y_novel is None:
@@ -119,7 +119,7 @@ def make_stream(
             )
         items += [
             (np.asarray(m, dtype=np.float64), lab, False, i)
-            for i, (m, lab) in enumerate(zip(novel, novel_labels))
+            for i, (m, lab) in enumerate(zip(novel, novel_labels, strict=True))
         ]
     elif y_novel is not None:
         raise ValueError("y_novel was given without X_novel.")
@@ -236,7 +236,16 @@ def read_events(path, *, n_frames=None):
     return events.sort_values("start", kind="stable").reset_index(drop=True)
 
 
-def read_annotated_recording(recording, events, **options):
+def read_annotated_recording(
+    recording,
+    events,
+    *,
+    header="infer",
+    time_column=None,
+    drop_columns=0,
+    delimiter=None,
+    encoding="utf-8",
+):
     """Read one whole recording and its events file.
 
     Parameters
@@ -246,9 +255,16 @@ def read_annotated_recording(recording, events, **options):
         :func:`~skcopula.datasets.read_recordings`.
     events : str or Path
         Its events file (:func:`read_events`).
-    **options
-        Passed to :func:`~skcopula.datasets.read_recordings` (``header``,
-        ``time_column``, ``drop_columns``, ``delimiter``, ``encoding``).
+    header : "infer", int or None, default="infer"
+        As for :func:`~skcopula.datasets.read_recordings`.
+    time_column : int, str or None, default=None
+        A time column, dropped from the channels.
+    drop_columns : int, default=0
+        Leading columns to drop.
+    delimiter : str or None, default=None
+        The column delimiter; None detects it.
+    encoding : str, default="utf-8"
+        The text encoding of the recording.
 
     Returns
     -------
@@ -272,7 +288,14 @@ def read_annotated_recording(recording, events, **options):
 
     if not Path(recording).is_file():
         raise ValueError(f"{recording}: no such recording file.")
-    bunch = read_recordings([recording], **options)
+    bunch = read_recordings(
+        [recording],
+        header=header,
+        time_column=time_column,
+        drop_columns=drop_columns,
+        delimiter=delimiter,
+        encoding=encoding,
+    )
     data = bunch.data[0]
     return Bunch(
         data=data,

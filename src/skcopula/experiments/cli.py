@@ -224,6 +224,14 @@ _COMMANDS = {
         ("--model", dict(type=Path, required=True)),
         ("--out", dict(type=Path, help="CSV to write (default: stdout)")),
     ]),
+    "spot": ("find the motions of whole recordings with a saved MotionSpotter", [
+        ("paths", dict(nargs="+", type=Path, metavar="RECORDING")),
+        ("--model", dict(type=Path, required=True, help="a fitted MotionSpotter "
+                         "saved with skcopula.persistence.save_model")),
+        ("--out", dict(type=Path, help="events CSV to write (default: stdout)")),
+        ("--force", dict(action="store_true", help="replace --out")),
+        *_READING[1:],
+    ]),
 }  # fmt: skip
 
 
@@ -562,6 +570,50 @@ def _predict(args, parser):
     return 0
 
 
+def _spot(args, parser):
+    """Events of every recording: file, start, end (exclusive), label, score."""
+    import pandas as pd
+
+    from ..datasets import read_recordings
+    from ..persistence import load_model
+    from ..spotting import MotionSpotter
+
+    if args.out is not None:
+        if args.out.is_dir() or not args.out.parent.is_dir():
+            parser.error(f"--out {args.out}: give a CSV file in an existing folder.")
+        if args.out.exists() and not args.force:
+            parser.error(f"--out {args.out} exists; pass --force to replace it.")
+    try:
+        model = load_model(args.model)
+    except (ValueError, OSError) as exc:
+        parser.error(str(exc))
+    if not isinstance(model, MotionSpotter):
+        parser.error(
+            f"--model {args.model} holds a {type(model).__name__}, not a "
+            "MotionSpotter (fit one in Python and save it with save_model)."
+        )
+    options = {
+        name: getattr(args, name) for name in READING_OPTIONS if name != "layout"
+    }
+    tables = []
+    for path in args.paths:
+        try:
+            rec = read_recordings([path], **options)
+            events = model.find_events(rec.data[0])
+        except (ValueError, OSError, TypeError) as exc:
+            parser.error(f"{path}: {exc}")
+        events.insert(0, "file", str(path))
+        tables.append(events[["file", "start", "end", "label", "score"]])
+    table = pd.concat(tables, ignore_index=True)
+    if args.out is None:
+        table.to_csv(sys.stdout, index=False)
+    else:
+        _write_all(
+            {args.out.name: lambda p: table.to_csv(p, index=False)}, args.out.parent
+        )
+    return 0
+
+
 def main(argv=None):
     """Run the command line.
 
@@ -584,5 +636,10 @@ def main(argv=None):
     0
     """
     args = build_parser().parse_args(argv)
-    command = {"benchmark": _benchmark, "fit": _fit, "predict": _predict}
+    command = {
+        "benchmark": _benchmark,
+        "fit": _fit,
+        "predict": _predict,
+        "spot": _spot,
+    }
     return command[args.command](args, args.command_parser)

@@ -1,0 +1,210 @@
+"""MotionSpotter: events of whole recordings, online and offline, and its errors."""
+
+import numpy as np
+import pandas as pd
+import pytest
+from sklearn.base import BaseEstimator, ClassifierMixin, clone
+from sklearn.exceptions import NotFittedError
+
+from skcopula import CopulaRecognizer, MotionSpotter
+from skcopula.datasets import make_stream
+from skcopula.metrics import event_scores, events_to_frames
+from skcopula.spotting import idle_windows
+
+
+def _motion(rng, k, n):
+    t = np.linspace(0, 1, n)[:, None]
+    return np.sin(2 * np.pi * (k + 1) * t + [0.0, 1.0, 2.0]) + 0.05 * rng.normal(
+        size=(n, 3)
+    )
+
+
+@pytest.fixture(scope="module")
+def data():
+    rng = np.random.default_rng(0)
+    X = [
+        _motion(rng, k, int(rng.integers(50, 70))) for k in range(3) for _ in range(10)
+    ]
+    y = np.repeat(np.array(["a", "b", "c"]), 10)
+    test = [
+        _motion(rng, k, int(rng.integers(50, 70))) for k in range(3) for _ in range(3)
+    ]
+    y_test = np.repeat(np.array(["a", "b", "c"]), 3)
+    stream = make_stream(test, y_test, random_state=0)
+    train_stream = make_stream(X, y, random_state=1)
+    idle = idle_windows(
+        train_stream.data, train_stream.events, [50, 60, 70], 30, random_state=0
+    )
+    spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.02)).fit(X, y, idle=idle)
+    return X, y, stream, spotter
+
+
+def test_spotter_finds_the_motions_of_a_stream(data):
+    """Nine well-separated motions between idle stretches: event F1 >= 0.8."""
+    _, _, stream, spotter = data
+    found = spotter.find_events(stream.data)
+    assert list(found.columns[:4]) == ["start", "end", "label", "score"]
+    assert event_scores(stream.events, found)[2] >= 0.8
+
+
+def test_spotter_update_in_chunks_equals_find_events(data):
+    """Frames fed online in uneven chunks give the events of find_events."""
+    _, _, stream, spotter = data
+    offline = spotter.find_events(stream.data)
+    spotter.reset()
+    parts, i = [], 0
+    for size in [1, 7, 50, 3, 200, 33] * 100:
+        if i >= len(stream.data):
+            break
+        parts.append(spotter.update(stream.data[i : i + size]))
+        i += size
+    parts.append(spotter.flush())
+    online = pd.concat(parts, ignore_index=True)
+    pd.testing.assert_frame_equal(
+        online.sort_values("start").reset_index(drop=True), offline
+    )
+
+
+def test_spotter_latency_within_delay(data):
+    """Every event is emitted at most delay_ plus one decision hop after its end."""
+    _, _, stream, spotter = data
+    found = spotter.find_events(stream.data)
+    lag = found["emitted"] - found["end"]
+    last = found["emitted"] == len(stream.data)  # closed by the end of the stream
+    assert (lag[~last] <= spotter.delay_ + spotter.hops_.min()).all()
+    assert (lag[~last] >= spotter.delay_).all()
+
+
+def test_spotter_predict_frames_is_its_events(data):
+    """predict_frames labels the frames of find_events' events, unknown elsewhere."""
+    _, _, stream, spotter = data
+    frames = spotter.predict_frames(stream.data)
+    expected = events_to_frames(
+        spotter.find_events(stream.data), len(stream.data), spotter.unknown_label_
+    )
+    np.testing.assert_array_equal(frames, expected)
+    assert spotter.unknown_label_ in set(frames.tolist())
+
+
+def test_spotter_silent_on_idle(data):
+    """A recording of held frames with jitter gives no event."""
+    _, _, stream, spotter = data
+    rng = np.random.default_rng(3)
+    rest = np.tile(stream.data[0], (600, 1)) + 0.01 * rng.normal(size=(600, 3))
+    assert len(spotter.find_events(rest)) == 0
+
+
+def test_spotter_scales_from_training_lengths(data):
+    """scales_ are the rounded quantiles of the training lengths; hops a tenth."""
+    X, y, _, _ = data
+    spotter = MotionSpotter(
+        CopulaRecognizer(reject_rate=0.02), scales=(0.0, 1.0), stride=0.5
+    ).fit(X, y)
+    lengths = [len(m) for m in X]
+    assert spotter.scales_.tolist() == [min(lengths), max(lengths)]
+    assert spotter.hops_.tolist() == [round(min(lengths) / 2), round(max(lengths) / 2)]
+    assert spotter.delay_ == int(np.median(lengths)) // 2
+
+
+def test_spotter_idle_label_never_an_event(data):
+    """The idle class trains the classifier but never labels an event."""
+    _, _, stream, spotter = data
+    assert spotter.idle_label_ in spotter.classifier_.classes_
+    assert spotter.idle_label_ not in spotter.classes_
+    assert spotter.idle_label_ not in set(spotter.find_events(stream.data)["label"])
+
+
+def test_spotter_errors_short_recording(data):
+    """A recording shorter than the shortest training motion is refused."""
+    X, _, _, spotter = data
+    with pytest.raises(ValueError, match="fewer than the shortest training motion"):
+        spotter.find_events(np.zeros((min(len(m) for m in X) - 1, 3)))
+
+
+def test_spotter_errors_channel_count(data):
+    """A recording with another number of channels is refused."""
+    _, _, _, spotter = data
+    with pytest.raises(ValueError, match=r"shape \(n_frames, 3\)"):
+        spotter.find_events(np.zeros((300, 4)))
+
+
+def test_spotter_errors_nan_frames(data):
+    """NaN frames are refused, naming the first one."""
+    _, _, stream, spotter = data
+    bad = np.array(stream.data, copy=True)
+    bad[120, 1] = np.nan
+    with pytest.raises(ValueError, match="the first at frame 120"):
+        spotter.find_events(bad)
+    with pytest.raises(ValueError, match="NaN"):
+        spotter.update(bad[100:130])
+
+
+def test_spotter_channels_matched_by_name(data):
+    """With named channels, reordered columns are matched; other names refused."""
+    X, y, stream, _ = data
+    names = ["x", "y", "z"]
+    frames = [pd.DataFrame(m, columns=names) for m in X]
+    spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.02)).fit(frames, y)
+    recording = pd.DataFrame(np.asarray(stream.data), columns=names)
+    expected = spotter.find_events(recording)
+    pd.testing.assert_frame_equal(
+        spotter.find_events(recording[["z", "x", "y"]]), expected
+    )
+    with pytest.raises(ValueError, match=r"missing \['z'\], not in the model \['w'\]"):
+        spotter.find_events(recording.rename(columns={"z": "w"}))
+
+
+def test_spotter_needs_rejection_or_probabilities(data):
+    """A classifier with neither unknown_score nor predict_proba is refused."""
+
+    class FirstClass(ClassifierMixin, BaseEstimator):
+        def fit(self, X, y):
+            self.classes_ = np.unique(y)
+            return self
+
+        def predict(self, X):
+            return np.repeat(self.classes_[:1], len(X))
+
+    X, y, _, _ = data
+    with pytest.raises(TypeError, match="neither reject motions"):
+        MotionSpotter(FirstClass()).fit(X, y)
+
+
+@pytest.mark.parametrize(
+    "params, match",
+    [
+        ({"scales": ()}, "scales must be"),
+        ({"scales": (1.5,)}, "scales must be"),
+        ({"stride": 0}, "stride must be"),
+        ({"max_overlap": 1.0}, "max_overlap must be"),
+        ({"duration_tolerance": -1}, "duration_tolerance must be"),
+        ({"delay": -3}, "delay must be"),
+    ],
+)
+def test_spotter_rejects_bad_parameters(data, params, match):
+    """Bad parameters get a ValueError naming them, in fit."""
+    X, y, _, _ = data
+    with pytest.raises(ValueError, match=match):
+        MotionSpotter(**params).fit(X, y)
+
+
+def test_spotter_sklearn_contract(data):
+    """Clone, get_params, no work in __init__, NotFittedError before fit."""
+    spotter = MotionSpotter(stride=0.2)
+    assert clone(spotter).get_params()["stride"] == 0.2
+    assert not any(k.endswith("_") for k in vars(spotter))
+    with pytest.raises(NotFittedError):
+        spotter.find_events(np.zeros((100, 3)))
+
+
+def test_idle_windows_stay_off_events():
+    """Every idle window has an IoU below max_iou with every event."""
+    rec = np.arange(1000.0)[:, None]
+    ev = pd.DataFrame({"start": [100, 500], "end": [200, 650], "label": ["a", "b"]})
+    windows = idle_windows(rec, ev, [50, 100], 40, max_iou=0.25, random_state=0)
+    assert len(windows) == 40
+    for w in windows:
+        s, e = int(w[0, 0]), int(w[-1, 0]) + 1
+        for a, b in zip(ev.start, ev.end, strict=True):
+            inter = max(0, min(b, e) - max(a, s))
+            assert inter / ((b - a) + (e - s) - inter) < 0.25
