@@ -42,8 +42,10 @@ join the test stream; ``novel det.`` is the fraction of them on which an
 event was found.
 
 ``--speed`` times ``find_events`` on a VMG30 stream of 30 channels (the 23
-glove sensors and 7 of the 8 quaternion components) and prints its real-time
-factor at 100 Hz.
+glove sensors and 7 of the 8 quaternion components; the three parts in four
+that did not train) and prints its real-time factor at 100 Hz, in process
+CPU seconds and wall-clock seconds. ``--stride`` sets the spotter's stride
+in both (default 0.1, the spotter's).
 """
 
 import argparse
@@ -135,7 +137,9 @@ def run_set(name, X, y, seed, args, novel):
     out = {"closed": closed, "minutes": len(stream.data) / FRAME_RATE / 60}
     median = float(np.median(lengths))
 
-    spotter = MotionSpotter(CopulaRecognizer(reject_rate=args.reject_rate))
+    spotter = MotionSpotter(
+        CopulaRecognizer(reject_rate=args.reject_rate), stride=args.stride
+    )
     spotter.fit(Xtr, ytr, idle=idle)
     start = time.perf_counter()
     found = spotter.find_events(stream.data)
@@ -216,7 +220,7 @@ def table(results, novel):
         print(line, flush=True)
 
 
-def speed():
+def speed(args):
     from skcopula.datasets import read_trials
 
     folder = _harness.DATA / "vmg30-grasp"
@@ -226,18 +230,17 @@ def speed():
     part = next(
         StratifiedKFold(4, shuffle=True, random_state=0).split(np.zeros(len(y)), y)
     )[1]
-    spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.02)).fit(
-        [X[i] for i in part], y[part]
-    )
-    stream = make_stream(X, y, random_state=0)
-    start = time.perf_counter()
-    spotter.find_events(stream.data)
-    seconds = time.perf_counter() - start
+    rest = np.setdiff1d(np.arange(len(y)), part)
+    spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.02), stride=args.stride)
+    spotter.fit([X[i] for i in part], y[part])
+    stream = make_stream([X[i] for i in rest], y[rest], random_state=0)
+    _, wall, cpu = _harness.timed(lambda: spotter.find_events(stream.data))
     recorded = len(stream.data) / FRAME_RATE
     print(
-        f"speed: {stream.data.shape[1]} channels, {recorded / 60:.1f} min at 100 Hz in "
-        f"{seconds:.1f} s: {recorded / seconds:.0f}x real time "
-        f"({3600 * seconds / recorded:.0f} s per hour)"
+        f"speed (stride {args.stride}): {stream.data.shape[1]} channels, "
+        f"{recorded / 60:.1f} min at 100 Hz: {recorded / cpu:.0f}x real time in CPU "
+        f"seconds ({3600 * cpu / recorded:.0f} s per hour), {recorded / wall:.0f}x "
+        "in wall-clock seconds"
     )
 
 
@@ -252,9 +255,10 @@ def main(argv=None):
     parser.add_argument("--no-peer", action="store_true")
     parser.add_argument("--no-novel", action="store_true")
     parser.add_argument("--speed", action="store_true")
+    parser.add_argument("--stride", type=float, default=0.1)
     args = parser.parse_args(argv)
     if args.speed:
-        speed()
+        speed(args)
         return
     if "pendigits" not in _harness.UEA:  # until _peer_data lists it
         _harness.UEA["pendigits"] = "PenDigits"
