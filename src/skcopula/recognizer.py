@@ -1041,7 +1041,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         scores = -vote.loo_decision_[np.arange(len(y_index)), y_index]
         return np.where(vote.held_out_, scores, np.inf)
 
-    def _batched(self, X, score, per_motion):
+    def _batched(self, X, score, per_motion, width=None):
         """``score(features)`` of the motions of X, a batch at a time.
 
         Views run on one batch of motions at a time (:func:`_batches`), so no
@@ -1053,7 +1053,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         check_is_fitted(self, "pipeline_")
         motions = validate_motions(self, X, reset=False)
         views = self.pipeline_["views"]
-        out = np.empty((len(motions), len(self.classes_)))
+        out = np.empty((len(motions), width or len(self.classes_)))
         for batch in views._batches(len(motions)):
             F = views.transform(motions[batch])
             if not per_motion:
@@ -1259,11 +1259,22 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         -------
         scores : ndarray of shape (n_motions, n_classes)
         """
+        return self._decision_and_unknown(X)[1]
+
+    def _decision_and_unknown(self, X):
+        """Pooled decisions and :meth:`unknown_distances`, from one pass of the views.
+
+        Both ``(n_motions, n_classes)``; the decisions are those of
+        :meth:`_decision`, bit for bit (motion by motion). Open-set
+        rejection needs the two together.
+        """
         from .rejection import _SharedCovariance
 
+        check_is_fitted(self, "_unknown_state")
         state = self._unknown_state
         (dl, ds), (ml, ms) = state["decision"], state["mahalanobis"]
         vote = self.pipeline_[-1]
+        k = len(self.classes_)
 
         def score(F):
             # The decisions as _decision computes them (motion by motion);
@@ -1274,6 +1285,8 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
             distances = _SharedCovariance.distances_of(
                 state["model"], self._standardised(F)
             )
-            return (-decision - dl) / ds + (distances - ml) / ms
+            unknown = (-decision - dl) / ds + (distances - ml) / ms
+            return np.hstack([decision, unknown])
 
-        return self._batched(X, score, False)
+        both = self._batched(X, score, False, width=2 * k)
+        return both[:, :k], both[:, k:]

@@ -674,6 +674,15 @@ class OpenSetClassifier(
 
     def _scores(self, X):
         """Class scores (for the class) and the scores a threshold applies to."""
+        together = getattr(self.estimator_, "_decision_and_unknown", None)
+        if together is not None and hasattr(self.estimator_, "_unknown_state"):
+            # CopulaRecognizer: both from one pass of its views (half the
+            # cost); the class scores are minus decision_function's, as below.
+            decision, U = together(X)
+            if decision.shape[1] == 2:
+                binary = decision[:, 1] - decision[:, 0]
+                decision = np.column_stack([-binary, binary])
+            return -decision, U
         S = _score_matrix(self.estimator_, X, self.classes_.size)
         U = _rejection_matrix(self.estimator_, X)
         return S, (S if U is None else U)
