@@ -208,3 +208,15 @@ def test_idle_windows_stay_off_events():
         for a, b in zip(ev.start, ev.end, strict=True):
             inter = max(0, min(b, e) - max(a, s))
             assert inter / ((b - a) + (e - s) - inter) < 0.25
+
+
+def test_spotter_integer_labels_with_idle(data):
+    """Integer classes: the idle class is -1 and events keep integer labels."""
+    X, y, stream, _ = data
+    y_int = np.searchsorted(np.unique(y), y)
+    idle = [np.tile(m[-1], (60, 1)) for m in X[:10]]
+    spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.02)).fit(X, y_int, idle=idle)
+    assert spotter.idle_label_ == -1
+    assert spotter.classifier_.classes_.tolist() == [-1, 0, 1, 2]
+    labels = set(spotter.find_events(stream.data)["label"].tolist())
+    assert labels <= {0, 1, 2}

@@ -303,11 +303,8 @@ class MotionSpotter(BaseEstimator):
             if isinstance(self.idle_label_, str):
                 self.idle_label_ = self.idle_label_.replace("unknown", "idle")
             X_fit = X_fit + list(idle_motions)
-            y_fit = np.concatenate(
-                [y.astype(object), np.full(len(idle_motions), self.idle_label_, object)]
-            )
-            if classes.dtype.kind in "iufb":
-                y_fit = y_fit.astype(np.int64)
+            # numpy picks the dtype: ints stay ints, strings widen to "idle".
+            y_fit = np.asarray(y.tolist() + [self.idle_label_] * len(idle_motions))
         if hasattr(motions, "ndim"):
             X_fit = np.asarray(X_fit) if idle is None else X_fit
         names = getattr(self, "feature_names_in_", None)
