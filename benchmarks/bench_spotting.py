@@ -35,7 +35,8 @@ trained on the same motions, on the test motions cut by hand. Columns:
 event F1 (and its ratio to the reference), false alarms per ten minutes of
 idle frames at 100 Hz, the largest emission delay of a matched event over
 the median training length (the online latency, must be <= 1), seconds of
-``find_events`` per hour of recording at 100 Hz (wall clock, one thread).
+``find_events`` per hour of recording at 100 Hz (process CPU seconds, one
+thread: the wall clock of a shared machine moves with the other jobs).
 The second table adds never-trained classes: a quarter of the classes (at
 least one, seeded) do not train, and their motions (three parts in four)
 join the test stream; ``novel det.`` is the fraction of them on which an
@@ -141,9 +142,9 @@ def run_set(name, X, y, seed, args, novel):
         CopulaRecognizer(reject_rate=args.reject_rate), stride=args.stride
     )
     spotter.fit(Xtr, ytr, idle=idle)
-    start = time.perf_counter()
+    start = time.process_time()
     found = spotter.find_events(stream.data)
-    seconds = time.perf_counter() - start
+    seconds = time.process_time() - start
     report = spotting_report(
         stream.events, found, len(stream.data), frame_rate=FRAME_RATE
     )
@@ -158,11 +159,11 @@ def run_set(name, X, y, seed, args, novel):
         # the width of the class names.
         y_peer = np.array(ytr.tolist() + [spotter.idle_label_] * len(idle))
         peer.fit(Xtr + idle, y_peer)
-        start = time.perf_counter()
+        start = time.process_time()
         found = sliding_window_events(
             peer, stream.data, window, hop, {peer.unknown_label_, spotter.idle_label_}
         )
-        seconds = time.perf_counter() - start
+        seconds = time.process_time() - start
         report = spotting_report(
             stream.events, found, len(stream.data), frame_rate=FRAME_RATE
         )
