@@ -46,7 +46,7 @@ event was found.
 glove sensors and 7 of the 8 quaternion components; the three parts in four
 that did not train) and prints its real-time factor at 100 Hz, in process
 CPU seconds and wall-clock seconds. ``--stride`` sets the spotter's stride
-in both (default 0.1, the spotter's).
+in both (default 0.2, the spotter's).
 """
 
 import argparse
@@ -256,7 +256,7 @@ def main(argv=None):
     parser.add_argument("--no-peer", action="store_true")
     parser.add_argument("--no-novel", action="store_true")
     parser.add_argument("--speed", action="store_true")
-    parser.add_argument("--stride", type=float, default=0.1)
+    parser.add_argument("--stride", type=float, default=0.2)
     args = parser.parse_args(argv)
     if args.speed:
         speed(args)

@@ -95,7 +95,7 @@ def test_spotter_silent_on_idle(data):
 
 
 def test_spotter_scales_from_training_lengths(data):
-    """scales_ are the rounded quantiles of the training lengths; hops a tenth."""
+    """scales_ are the rounded quantiles of the training lengths; hops a stride."""
     X, y, _, _ = data
     spotter = MotionSpotter(
         CopulaRecognizer(reject_rate=0.02), scales=(0.0, 1.0), stride=0.5

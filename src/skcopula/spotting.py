@@ -134,7 +134,7 @@ class MotionSpotter(BaseEstimator):
     scales : sequence of float, default=(0.1, 0.5, 0.9)
         Window lengths, as quantiles in [0, 1] of the training lengths (the
         same lengths counted once).
-    stride : float, default=0.1
+    stride : float, default=0.2
         Hop between the starts of consecutive windows, a fraction in (0, 1]
         of the window length (at least one frame).
     duration_tolerance : float, default=0.25
@@ -214,7 +214,7 @@ class MotionSpotter(BaseEstimator):
         classifier=None,
         *,
         scales=(0.1, 0.5, 0.9),
-        stride=0.1,
+        stride=0.2,
         duration_tolerance=0.25,
         max_overlap=0.25,
         delay=None,
