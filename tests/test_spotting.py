@@ -102,7 +102,7 @@ def test_spotter_scales_from_training_lengths(data):
     ).fit(X, y)
     lengths = [len(m) for m in X]
     assert spotter.scales_.tolist() == [min(lengths), max(lengths)]
-    assert spotter.hops_.tolist() == [round(min(lengths) / 2), round(max(lengths) / 2)]
+    assert spotter.hops_.tolist() == [min(lengths) // 2, max(lengths) // 2]
     assert spotter.delay_ == int(np.median(lengths)) // 2
 
 

@@ -136,7 +136,7 @@ class MotionSpotter(BaseEstimator):
         same lengths counted once).
     stride : float, default=0.2
         Hop between the starts of consecutive windows, a fraction in (0, 1]
-        of the window length (at least one frame).
+        of the window length (rounded down, at least one frame).
     duration_tolerance : float, default=0.25
         A window labelled ``c`` is a candidate when its length is within
         ``[min_c / (1 + tol), max_c * (1 + tol)]``, ``min_c`` and ``max_c``
@@ -329,7 +329,7 @@ class MotionSpotter(BaseEstimator):
             np.maximum(2, np.round(np.quantile(lengths, q)).astype(np.intp))
         )
         self.scales_ = scales
-        self.hops_ = np.maximum(1, np.round(self.stride * scales).astype(np.intp))
+        self.hops_ = np.maximum(1, np.floor(self.stride * scales).astype(np.intp))
         tol = 1.0 + self.duration_tolerance
         self.duration_range_ = {
             c: (lengths[y == c].min() / tol, lengths[y == c].max() * tol)
