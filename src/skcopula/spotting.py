@@ -186,27 +186,37 @@ class MotionSpotter(BaseEstimator):
     decision time at or after ``e' + delay_``, ``e'`` the end of the window
     that became the event; decision times are the multiples of the
     smallest hop. The ``emitted`` column of the events gives that time.
-    Costs: about ``sum(1 / stride)`` window recognitions per frame of the
-    shortest scale's length, batched per scale.
+    Cost: ``sum(1 / hops_)`` window recognitions per frame (one batch per
+    scale and update), whatever the windows hold; short training motions
+    mean short hops, and so more windows per second of recording.
 
     Examples
     --------
     >>> import numpy as np
     >>> from skcopula import CopulaRecognizer
-    >>> from skcopula.spotting import MotionSpotter
+    >>> from skcopula.datasets import make_stream
+    >>> from skcopula.spotting import MotionSpotter, idle_windows
     >>> rng = np.random.default_rng(0)
     >>> def motion(k, n=60):
     ...     t = np.linspace(0, 1, n)[:, None]
-    ...     return np.sin(2 * np.pi * (k + 1) * t + [0, 1, 2]) + 0.05 * rng.normal(size=(n, 3))
+    ...     wave = np.sin(2 * np.pi * (k + 1) * t + [0, 1, 2])
+    ...     return wave + 0.05 * rng.normal(size=(n, 3))
     >>> X = [motion(k, int(rng.integers(50, 70))) for k in (0, 1, 2) for _ in range(8)]
     >>> y = np.repeat(["a", "b", "c"], 8)
-    >>> spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.05)).fit(X, y)
-    >>> rest = np.zeros((80, 3)) + 0.01 * rng.normal(size=(80, 3))
-    >>> recording = np.vstack([rest, motion(1), rest, motion(2), rest])
-    >>> spotter.find_events(recording)[["start", "end", "label"]]  # doctest: +SKIP
+    >>> practice = make_stream(X, y, random_state=1)  # a session of the training motions
+    >>> idle = idle_windows(practice.data, practice.events, [50, 60, 70], 24, random_state=0)
+    >>> spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.05)).fit(X, y, idle=idle)
+    >>> stream = make_stream([motion(1), motion(2), motion(0)], ["b", "c", "a"], random_state=0)
+    >>> stream.events[["start", "end", "label"]]
        start  end label
-    0     80  140     b
-    1    220  280     c
+    0     73  133     a
+    1    212  272     c
+    2    322  382     b
+    >>> spotter.find_events(stream.data)[["start", "end", "label"]]
+       start  end label
+    0     72  132     a
+    1    208  274     c
+    2    324  384     b
     """
 
     def __init__(
