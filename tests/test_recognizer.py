@@ -516,3 +516,22 @@ def test_recognizer_dependence_view_equals_dependence_features(quantised, length
     assert np.array_equal(F[:, serial], expected)
     alone = CopulaRecognizer(views=("dependence",)).fit(X, y)
     assert np.array_equal(alone.pipeline_["views"].transform(X), F[:, dependence])
+
+
+@pytest.mark.parametrize("n_classes", [2, 4])
+def test_recognizer_open_set_one_pass_scores_equal_two_passes(n_classes):
+    """The one-pass class and unknown scores equal decision_function's and unknown_distances'."""
+    from skcopula.rejection import _rejection_matrix, _score_matrix
+
+    rng = np.random.default_rng(0)
+    X = [
+        rng.normal(size=(int(rng.integers(40, 80)), 4)).cumsum(0)
+        for _ in range(8 * n_classes)
+    ]
+    y = np.repeat(np.arange(n_classes), 8)
+    model = CopulaRecognizer(reject_rate=0.05).fit(X, y)
+    inner = model.open_set_.estimator_
+    T = [rng.normal(size=(60, 4)).cumsum(0) for _ in range(12)]
+    S, U = model.open_set_._scores(T)
+    np.testing.assert_array_equal(S, _score_matrix(inner, T, n_classes))
+    np.testing.assert_array_equal(U, _rejection_matrix(inner, T))
