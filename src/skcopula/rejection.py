@@ -758,6 +758,15 @@ class OpenSetClassifier(
 
     def _scores(self, X):
         """Class scores (for the class) and the scores a threshold applies to."""
+        together = getattr(self.estimator_, "_decision_and_unknown", None)
+        if together is not None and hasattr(self.estimator_, "_unknown_state"):
+            # CopulaRecognizer: both from one pass of its views (half the
+            # cost); the class scores are minus decision_function's, as below.
+            decision, U = together(X)
+            if decision.shape[1] == 2:
+                binary = decision[:, 1] - decision[:, 0]
+                decision = np.column_stack([-binary, binary])
+            return -decision, U
         S = _score_matrix(self.estimator_, X, self.classes_.size)
         U = _rejection_matrix(self.estimator_, X)
         return S, (S if U is None else U)
@@ -935,6 +944,13 @@ class OpenSetClassifier(
             Higher is more unknown; above 1 means rejected (when
             ``reject_rate > 0``).
         """
+        return self._unknown_nearest(X)[0]
+
+    def _unknown_nearest(self, X):
+        """:meth:`unknown_score` and the index of every motion's nearest class.
+
+        One scoring of ``X`` for both (the spotter needs the two together).
+        """
         least, nearest = self._nearest(X)
         unit = self._unknown_units[nearest]
         offsets = self._unknown_offsets
@@ -944,7 +960,7 @@ class OpenSetClassifier(
         # A unit of zero (a threshold at the zero point): rejected if above it.
         flat = ~(unit > 0)
         above = least > offset
-        return np.where(flat, np.where(above, np.inf, 0.0), ratio)
+        return np.where(flat, np.where(above, np.inf, 0.0), ratio), nearest
 
     @available_if(_estimator_has("decision_function"))
     def decision_function(self, X):
