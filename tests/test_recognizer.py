@@ -271,10 +271,11 @@ def test_recognizer_reject_rate_zero_rejects_nothing():
     assert np.all(CopulaRecognizer(reject_rate=0.0).fit(X, y).predict(X) == closed)
 
 
-def test_recognizer_unknown_score_without_reject_rate_raises(fitted):
-    """unknown_score needs a model fitted with reject_rate."""
+def test_recognizer_unknown_score_without_reject_rate_is_absent(fitted):
+    """A closed-set model has no unknown_score (available_if), not one that raises."""
     model, X, _ = fitted
-    with pytest.raises(AttributeError, match="reject_rate"):
+    assert not hasattr(model, "unknown_score")
+    with pytest.raises(AttributeError, match="unknown_score"):
         model.unknown_score(X)
 
 
@@ -355,7 +356,7 @@ def test_recognizer_invalid_parameters_raise(params, match):
 def test_recognizer_single_class_raises():
     """Training motions of one class are refused."""
     X, y = _data(n_classes=1)
-    with pytest.raises(ValueError, match="at least two classes"):
+    with pytest.raises(ValueError, match="at least 2 classes"):
         CopulaRecognizer().fit(X, y)
 
 
@@ -611,3 +612,22 @@ def test_recognizer_dependence_view_equals_dependence_features(quantised, length
     assert np.array_equal(F[:, serial], expected)
     alone = CopulaRecognizer(views=("dependence",)).fit(X, y)
     assert np.array_equal(alone.pipeline_["views"].transform(X), F[:, dependence])
+
+
+@pytest.mark.parametrize("n_classes", [2, 4])
+def test_recognizer_open_set_one_pass_scores_equal_two_passes(n_classes):
+    """The one-pass class and unknown scores equal decision_function's and unknown_distances'."""
+    from skcopula.rejection import _rejection_matrix, _score_matrix
+
+    rng = np.random.default_rng(0)
+    X = [
+        rng.normal(size=(int(rng.integers(40, 80)), 4)).cumsum(0)
+        for _ in range(8 * n_classes)
+    ]
+    y = np.repeat(np.arange(n_classes), 8)
+    model = CopulaRecognizer(reject_rate=0.05).fit(X, y)
+    inner = model.open_set_.estimator_
+    T = [rng.normal(size=(60, 4)).cumsum(0) for _ in range(12)]
+    S, U = model.open_set_._scores(T)
+    np.testing.assert_array_equal(S, _score_matrix(inner, T, n_classes))
+    np.testing.assert_array_equal(U, _rejection_matrix(inner, T))

@@ -18,8 +18,13 @@ from sklearn.utils._param_validation import (
     StrOptions,
     validate_params,
 )
+from sklearn.utils.metadata_routing import _raise_for_params, _routing_enabled
 from sklearn.utils.metaestimators import _BaseComposition
-from sklearn.utils.validation import _check_sample_weight, _num_samples
+from sklearn.utils.validation import (
+    _check_method_params,
+    _check_sample_weight,
+    _num_samples,
+)
 
 __all__ = [
     "HasMethods",
@@ -27,13 +32,17 @@ __all__ = [
     "StrOptions",
     "_BaseComposition",
     "_BaseScorer",
+    "_check_method_params",
     "_check_sample_weight",
+    "_raise_for_params",
+    "_routing_enabled",
     "_fit_context",
     "_num_samples",
     "_safe_indexing",
     "MotionInputMixin",
     "final_estimator",
     "fit_kwargs",
+    "shown",
     "through_steps",
     "validate_params",
 ]
@@ -170,3 +179,37 @@ def fit_kwargs(estimator, sample_weight):
     if isinstance(estimator, Pipeline):
         return {f"{estimator.steps[-1][0]}__sample_weight": sample_weight}
     return {"sample_weight": sample_weight}
+
+
+def shown(value):
+    """``value`` as a message prints it: numpy scalars as Python values.
+
+    numpy 2 writes the ``repr`` of its scalars with their type
+    (``np.float64(0.5)``); a message about a parameter or a label should say
+    ``0.5`` whether it came from a list or from ``np.linspace``.
+
+    Parameters
+    ----------
+    value : object
+        Any value.
+
+    Returns
+    -------
+    value : object
+        ``value.item()`` for a numpy scalar, ``value.tolist()`` for an
+        array, else ``value`` itself.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula._compat import shown
+    >>> f"got {shown(np.float64(0.5))!r}, {shown(np.array([1, 2]))!r}"
+    'got 0.5, [1, 2]'
+    """
+    import numpy as np
+
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    return value

@@ -60,15 +60,15 @@ from scipy.special import log_softmax, softmax
 from sklearn import get_config
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
 from sklearn.pipeline import Pipeline
-from sklearn.preprocessing import LabelEncoder
 from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
+from ._compat import shown
 from ._persistence import VersionedPickleMixin
 from ._sequences import (
     channel_names,
     check_motions,
-    check_sequence_labels,
+    encode_sequence_labels,
     mark_time_major,
     motion_slices,
     validate_motions,
@@ -77,6 +77,7 @@ from .dependence import _centred_midranks_rows, _chunks, _normalised_gram
 from .features import DependenceFeatures
 from .marginals import quantile_levels
 from .preprocessing import LowPassResampler, low_pass
+from .rejection import OpenSetMixin, model_can_reject
 from .templates import weighted_templates
 
 __all__ = ["CopulaRecognizer", "loo_ridge", "serial_lags"]
@@ -862,7 +863,9 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         return np.argmax(self.decision_function(F), axis=1)
 
 
-class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
+class CopulaRecognizer(
+    VersionedPickleMixin, OpenSetMixin, ClassifierMixin, BaseEstimator
+):
     """Recommended hand-motion recogniser: copula views, ridge votes and templates.
 
     Raw motions of any length go in. Each is re-sampled to ``n_points``
@@ -991,6 +994,8 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     temperature_ : float
         Softmax temperature of ``predict_proba``, fitted on the pooled
         leave-one-out decisions.
+    reject_rate_ : float or None
+        The false-rejection rate (``reject_rate``), resolved in ``fit``.
     open_set_ : OpenSetClassifier
         The fitted rejection wrapper, when ``reject_rate`` is a number.
     unknown_label_ : int or str
@@ -1004,6 +1009,12 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
 
     Notes
     -----
+    With ``reject_rate`` set the model follows the package's open-set
+    convention (:class:`skcopula.rejection.OpenSetMixin`): ``score`` is the
+    open-set accuracy, ``decision_function`` and ``predict_proba`` are given
+    a known class (``predict`` is their argmax wherever it rejects nothing)
+    and ``unknown_score`` exists (only then).
+
     One training motion per class: no motion has a held-out decision, so
     the ridge temperature is 1 (its targets are +-1), the template
     temperature is the median squared distance between templates, and the
@@ -1075,14 +1086,14 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
     def _check_params(self):
         n = self.n_points
         if not isinstance(n, Integral) or isinstance(n, bool) or n < 5:
-            raise ValueError(f"n_points must be an integer >= 5; got {n!r}.")
+            raise ValueError(f"n_points must be an integer >= 5; got {shown(n)!r}.")
         c = self.cutoff
         if c is not None and (
             not isinstance(c, Real) or isinstance(c, bool) or not 0.0 < c < 1.0
         ):
             raise ValueError(
                 "cutoff must be None or a fraction of the Nyquist frequency in "
-                f"(0, 1); got {c!r}."
+                f"(0, 1); got {shown(c)!r}."
             )
         views = self._names(self.views, VIEWS, "views")
         experts = self._names(self.experts, EXPERTS, "experts")
@@ -1099,7 +1110,9 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         if r is not None and (
             not isinstance(r, Real) or isinstance(r, bool) or not 0.0 <= r < 1.0
         ):
-            raise ValueError(f"reject_rate must be None or in [0, 1); got {r!r}.")
+            raise ValueError(
+                f"reject_rate must be None or in [0, 1); got {shown(r)!r}."
+            )
         rs = self.random_state
         if not (
             rs is None
@@ -1108,7 +1121,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         ):
             raise ValueError(
                 "random_state must be None, a non-negative int or a "
-                f"numpy.random.RandomState; got {rs!r}."
+                f"numpy.random.RandomState; got {shown(rs)!r}."
             )
         return views, experts, tuple(alphas.tolist())
 
@@ -1130,18 +1143,16 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         self : CopulaRecognizer
         """
         views, experts, alphas = self._check_params()
-        if self.reject_rate is not None:
+        # A refit keeps nothing of the previous one (open_set_, the unknown
+        # score's state ...), whatever reject_rate was then.
+        for name in [n for n in vars(self) if n.endswith("_") or n == "_unknown_state"]:
+            if not name.startswith("__"):
+                delattr(self, name)
+        self.reject_rate_ = self.reject_rate
+        if self.reject_rate_ is not None:
             return self._fit_open_set(X, y)
         motions = validate_motions(self, X, reset=True)
-        y = check_sequence_labels(y, len(motions))
-        encoder = LabelEncoder().fit(y)
-        if len(encoder.classes_) < 2:
-            raise ValueError(
-                "CopulaRecognizer needs motions of at least two classes; got one "
-                f"class, {encoder.classes_[0]!r}."
-            )
-        self.classes_ = encoder.classes_
-        y_index = encoder.transform(y)
+        self.classes_, y_index = encode_sequence_labels(self, y, len(motions))
         copula_views = _CopulaViews(
             views=views, n_points=self.n_points, cutoff=self.cutoff
         )
@@ -1172,12 +1183,13 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         from .rejection import OpenSetClassifier
 
         inner = clone(self).set_params(reject_rate=None)
-        self.open_set_ = OpenSetClassifier(inner, reject_rate=self.reject_rate)
+        self.open_set_ = OpenSetClassifier(inner, reject_rate=self.reject_rate_)
         self.open_set_.fit(X, y)
         fitted = self.open_set_.estimator_
         for name, value in vars(fitted).items():
             if name.endswith("_") and not name.startswith("_"):
                 setattr(self, name, value)
+        self.reject_rate_ = self.reject_rate
         self.unknown_label_ = self.open_set_.unknown_label_
         return self
 
@@ -1211,7 +1223,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         scores = -vote.loo_decision_[np.arange(len(y_index)), y_index]
         return np.where(vote.held_out_, scores, np.inf)
 
-    def _batched(self, X, score, per_motion):
+    def _batched(self, X, score, per_motion, width=None):
         """``score(features)`` of the motions of X, a batch at a time.
 
         Views run on one batch of motions at a time (:func:`_batches`), so no
@@ -1223,7 +1235,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         check_is_fitted(self, "pipeline_")
         motions = validate_motions(self, X, reset=False)
         views = self.pipeline_["views"]
-        out = np.empty((len(motions), len(self.classes_)))
+        out = np.empty((len(motions), width or len(self.classes_)))
         for batch in views._batches(len(motions)):
             F = views.transform(motions[batch])
             if not per_motion:
@@ -1267,7 +1279,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         -------
         labels : ndarray of shape (n_motions,)
         """
-        if self.reject_rate is not None and hasattr(self, "open_set_"):
+        if hasattr(self, "open_set_"):
             return self.open_set_.predict(X)
         scores = self._decision(X)
         return self.classes_[np.argmax(scores, axis=1)]
@@ -1286,8 +1298,16 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         """
         return softmax(self._decision(X) / self.temperature_, axis=1)
 
+    def _can_reject(self):
+        fitted = hasattr(self, "reject_rate_")
+        return (self.reject_rate_ if fitted else self.reject_rate) is not None
+
+    @available_if(model_can_reject)
     def unknown_score(self, X):
-        """How unknown every motion is (above 1: rejected); needs ``reject_rate``.
+        """How unknown every motion is (above 1: rejected); with ``reject_rate``.
+
+        Available only when the model can reject (fitted, or to be fitted,
+        with ``reject_rate`` set).
 
         Parameters
         ----------
@@ -1298,12 +1318,7 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         scores : ndarray of shape (n_motions,)
             See :meth:`skcopula.rejection.OpenSetClassifier.unknown_score`.
         """
-        if not hasattr(self, "open_set_"):
-            check_is_fitted(self, "pipeline_")
-            raise AttributeError(
-                "unknown_score needs a model fitted with reject_rate set; got "
-                "reject_rate=None."
-            )
+        check_is_fitted(self, "open_set_")
         return self.open_set_.unknown_score(X)
 
     def __sklearn_tags__(self):
@@ -1430,11 +1445,22 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
         -------
         scores : ndarray of shape (n_motions, n_classes)
         """
+        return self._decision_and_unknown(X)[1]
+
+    def _decision_and_unknown(self, X):
+        """Pooled decisions and :meth:`unknown_distances`, from one pass of the views.
+
+        Both ``(n_motions, n_classes)``; the decisions are those of
+        :meth:`_decision`, bit for bit (motion by motion). Open-set
+        rejection needs the two together.
+        """
         from .rejection import _SharedCovariance
 
+        check_is_fitted(self, "_unknown_state")
         state = self._unknown_state
         (dl, ds), (ml, ms) = state["decision"], state["mahalanobis"]
         vote = self.pipeline_[-1]
+        k = len(self.classes_)
 
         def score(F):
             # The decisions as _decision computes them (motion by motion);
@@ -1443,6 +1469,8 @@ class CopulaRecognizer(VersionedPickleMixin, ClassifierMixin, BaseEstimator):
             distances = _SharedCovariance.distances_of(
                 state["model"], self._standardised(F)
             )
-            return (-decision - dl) / ds + (distances - ml) / ms
+            unknown = (-decision - dl) / ds + (distances - ml) / ms
+            return np.hstack([decision, unknown])
 
-        return self._batched(X, score, False)
+        both = self._batched(X, score, False, width=2 * k)
+        return both[:, :k], both[:, k:]
