@@ -5,6 +5,7 @@ arrays, and raise a ``ValueError`` naming the file and line of anything
 malformed.
 """
 
+import codecs
 import csv
 import fnmatch
 import io
@@ -31,15 +32,34 @@ LAYOUTS = ("class", "subject/class", "class/subject_")
 # ``unread``.
 
 
+# Cells of a data row must be plain ASCII numbers: ``float`` alone would also
+# take ``1_000``, non-ASCII digits (``٤``, ``４``) and odd white space.
+_ODD_CHARACTERS = re.compile(r"[^\x20-\x7e\t]|_")
+#: Rows parsed at a time; the trial is filled chunk by chunk into one array.
+_CHUNK_ROWS = 4096
+_BLANKS = re.compile(r"[ \t]+")
+#: Bytes read to tell a text file from a binary one.
+_PREFIX_BYTES = 8192
+
+
 def _natural_key(text):
-    """Sort key that orders ``2.txt`` before ``10.txt``."""
-    return [int(p) if p.isdigit() else p.lower() for p in re.split(r"(\d+)", text)]
+    """Sort key that orders ``2.txt`` before ``10.txt``.
+
+    Only ASCII digits count as numbers (``str.isdigit`` also takes ``²``,
+    which ``int`` refuses); runs of digits are compared as ints, everything
+    else as lower-case text.
+    """
+    return [
+        (0, int(p), "") if p.isascii() and p.isdigit() else (1, 0, p.lower())
+        for p in re.split(r"([0-9]+)", text)
+        if p
+    ]
 
 
 def _split_line(line, delimiter, strip=True):
     """Split one text line into cells (stripped of white space if ``strip``)."""
-    if delimiter is None:
-        return line.split()
+    if delimiter is None:  # runs of spaces and tabs; not str.split's \f, \v, ...
+        return _BLANKS.split(line.strip(" \t"))
     cells = line.split(delimiter)
     return [cell.strip() for cell in cells] if strip else cells
 
@@ -60,89 +80,164 @@ def _is_number(cell):
     return True
 
 
+def _check_prefix(path, encoding):
+    """Refuse a binary file from its first bytes; check ``encoding`` exists."""
+    try:
+        codecs.lookup(encoding)
+    except LookupError as exc:
+        raise ValueError(f"encoding {encoding!r} is not a known codec.") from exc
+    try:
+        with open(path, "rb") as f:
+            prefix = f.read(_PREFIX_BYTES)
+    except OSError as exc:
+        raise ValueError(f"{path}: cannot be read ({exc.strerror or exc}).") from exc
+    wide = codecs.lookup(encoding).name.startswith(("utf-16", "utf-32"))
+    if b"\x00" in prefix and not wide:
+        looks_utf16 = prefix[:2] in (b"\xff\xfe", b"\xfe\xff") or (
+            len(prefix) >= 4
+            and (prefix[1::2].count(0) > len(prefix) // 4)
+            != (prefix[0::2].count(0) > len(prefix) // 4)
+        )
+        hint = (
+            " It looks like UTF-16 text: pass encoding='utf-16'."
+            if looks_utf16
+            else " Move it out of the dataset folder or choose the trial files "
+            "with pattern=."
+        )
+        raise ValueError(
+            f"{path}: this looks like a binary file (it holds NUL bytes), not a "
+            f"text file of numbers, as {encoding} reads it.{hint}"
+        )
+    return prefix
+
+
+def _decode_error(path, encoding, exc):
+    """The ValueError of a byte ``encoding`` cannot decode, with its line."""
+    line, offset, bad = None, None, b""
+    decoder = codecs.getincrementaldecoder(encoding)(errors="strict")
+    position = 0
+    with open(path, "rb") as f:
+        for n, raw in enumerate(f, start=1):
+            try:
+                decoder.decode(raw)
+            except UnicodeDecodeError as err:
+                line, offset = n, position + max(err.start, 0)
+                bad = raw[max(err.start, 0) : max(err.start, 0) + 1]
+                break
+            position += len(raw)
+    where = f"{path}, line {line}" if line is not None else str(path)
+    at = f" (byte {bad!r} at offset {offset})" if line is not None else ""
+    return ValueError(
+        f"{where}: cannot be decoded as {encoding}{at}. Pass the file's "
+        "encoding, for example encoding='latin-1', 'cp1252' or 'utf-16'."
+    )
+
+
 def _decode(path, encoding):
     """Read ``path`` as text, strictly; raise a ValueError naming the file."""
+    _check_prefix(path, encoding)
     try:
         raw = Path(path).read_bytes()
     except OSError as exc:
         raise ValueError(f"{path}: cannot be read ({exc.strerror or exc}).") from exc
-    if b"\x00" in raw[:8192] and not encoding.lower().startswith("utf-16"):
-        raise ValueError(
-            f"{path}: this looks like a binary file (it holds NUL bytes), not a "
-            "text file of numbers; move it out of the dataset folder or choose "
-            "the trial files with pattern=."
-        )
     try:
         text = raw.decode(encoding)
     except UnicodeDecodeError as exc:
-        line = raw.count(b"\n", 0, exc.start) + 1
-        raise ValueError(
-            f"{path}, line {line}: cannot be decoded as {encoding} (byte "
-            f"{raw[exc.start : exc.start + 1]!r} at offset {exc.start}). Pass the "
-            "file's encoding, for example encoding='latin-1' or 'cp1252'."
-        ) from None
-    except LookupError as exc:
-        raise ValueError(f"encoding {encoding!r} is not a known codec.") from exc
+        raise _decode_error(path, encoding, exc) from None
     return text.removeprefix("\ufeff")  # a UTF-8 byte-order mark
 
 
-def _parse_table(path, *, delimiter, header, comment, encoding):
-    """Split one trial file into cells.
+def _text_lines(path, comment, encoding):
+    """``(line number, stripped line)`` of every data or header line, streamed.
 
-    Returns ``(names or None, rows, line numbers, width)`` where ``rows`` are
-    lists of str cells of one width.
+    Lines end at ``\\n``, ``\\r\\n`` or ``\\r`` only, so that the numbers of
+    the lines in messages are those an editor shows.
     """
-    text = _decode(path, encoding)
-    lines = [
-        (n, line.strip())
-        for n, line in enumerate(text.splitlines(), start=1)
-        if line.strip() and not (comment and line.lstrip().startswith(comment))
-    ]
-    if not lines:
-        raise ValueError(f"{path}: the file holds no data rows.")
-    sep = _sniff_delimiter(lines[0][1]) if delimiter is None else delimiter
-    names = None
-    if header == "infer":
-        first = _split_line(lines[0][1], sep)
-        if not all(_is_number(c) for c in first if c):
-            names, lines = first, lines[1:]
-    elif header is not None:
-        if header >= len(lines):
-            raise ValueError(f"{path}: header={header}, but it has {len(lines)} rows.")
-        names, lines = _split_line(lines[header][1], sep), lines[header + 1 :]
-    if names is not None and sep is not None and len(names) > 1 and not names[-1]:
-        names = names[:-1]  # a trailing delimiter
-    if not lines:
-        raise ValueError(f"{path}: the file holds a header but no data rows.")
-    rows = []
-    width = None
-    for n, line in lines:
-        cells = _split_line(line, sep, strip=False)
-        if sep is not None and len(cells) > 1 and not cells[-1].strip():
-            cells = cells[:-1]  # a trailing delimiter
-        if width is None:
-            width = len(cells)
-        elif len(cells) != width:
-            raise ValueError(
-                f"{path}, line {n}: {len(cells)} values, but the first data row "
-                f"has {width}; every row of a trial must have the same columns."
+    try:
+        f = open(path, encoding=encoding, errors="strict", newline=None)  # noqa: SIM115
+    except OSError as exc:
+        raise ValueError(f"{path}: cannot be read ({exc.strerror or exc}).") from exc
+    with f:
+        try:
+            for n, line in enumerate(f, start=1):
+                if n == 1:
+                    line = line.removeprefix("\ufeff")
+                line = line.strip("\n\r\t ")
+                if line and not (comment and line.startswith(comment)):
+                    yield n, line
+        except UnicodeDecodeError as exc:
+            raise _decode_error(path, encoding, exc) from None
+
+
+def _line_count_bound(path):
+    """An upper bound of the lines of a text file, counted in binary chunks.
+
+    Every line break (``\\n`` or ``\\r``) of an ASCII-compatible, UTF-16 or
+    UTF-32 text holds the byte ``\\n`` or ``\\r``.
+    """
+    lf = cr = 0
+    with open(path, "rb") as f:
+        while chunk := f.read(1 << 22):
+            lf += chunk.count(b"\n")
+            cr += chunk.count(b"\r")
+    return max(lf, cr) + 1
+
+
+def _available_memory():
+    """Bytes of memory available (MemAvailable), or None where unknown."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def _check_fits_in_memory(path, n_rows, n_columns, what):
+    """Refuse a trial whose float array would not fit in the memory left."""
+    need = 8 * n_rows * n_columns
+    available = _available_memory()
+    if available is not None and need > available:
+        raise ValueError(
+            f"{path}: {what} of up to {n_rows} rows x {n_columns} columns need "
+            f"about {need / 2**30:.1f} GiB as float64, more than the "
+            f"{available / 2**30:.1f} GiB of memory available. Read fewer "
+            "columns (usecols), or split the file into shorter trials."
+        )
+
+
+def _bad_cell(path, n, cells, cols):
+    """The ValueError of the first cell of a row that is not a plain number.
+
+    ``path`` names the file (and ``n`` the line; None when ``path`` says it);
+    None when every cell of ``cols`` is a finite number or NaN.
+    """
+    for j in cols:
+        cell = cells[j].strip(" \t")
+        where = f"{path}, line {n}, column {j}" if n is not None else str(path)
+        if _ODD_CHARACTERS.search(cell):
+            odd = _ODD_CHARACTERS.search(cell).group()
+            return ValueError(
+                f"{where}: {cell!r} is not a plain number "
+                f"(it holds {odd!r}); numbers are written with the ASCII digits "
+                "0-9, '.', 'e', a sign, and no digit separator."
             )
-        rows.append(cells)
-    if names is not None:
-        if len(names) != width:
-            raise ValueError(
-                f"{path}: the header has {len(names)} names but the rows have "
-                f"{width} values."
+        try:
+            value = float(cell)
+        except ValueError:
+            return ValueError(f"{where}: non-numeric value {cell!r}.")
+        if math.isinf(value):
+            return ValueError(
+                f"{where}: {cell!r} is not finite "
+                + ("(too large for a float64); " if "inf" not in cell.lower() else "; ")
+                + "motions must be finite numbers."
             )
-        seen = set()
-        for name in names:
-            if name in seen:
-                raise ValueError(
-                    f"{path}: the header names the column {name!r} twice; "
-                    "columns are matched by name across files."
-                )
-            seen.add(name)
-    return names, rows, [n for n, _ in lines], width
+    return None
 
 
 def _column_index(col, n_columns, names, where, what):
@@ -178,26 +273,6 @@ def _select_columns(usecols, n_columns, names, where):
     return [_column_index(c, n_columns, names, where, "usecols") for c in usecols]
 
 
-def _to_float(rows, cols, lines, path):
-    """The cells of ``cols`` as a float array; a bad cell is named."""
-    width = len(rows[0])
-    try:
-        if cols == list(range(width)):
-            return np.array(rows, dtype=float)
-        return np.array([[cells[j] for j in cols] for cells in rows], dtype=float)
-    except ValueError:
-        for n, cells in zip(lines, rows, strict=True):
-            for j in cols:
-                try:
-                    float(cells[j])
-                except ValueError:
-                    raise ValueError(
-                        f"{path}, line {n}, column {j}: non-numeric value "
-                        f"{cells[j].strip()!r}."
-                    ) from None
-        raise  # pragma: no cover - every cell converts one by one
-
-
 def _check_times(times, lines, path):
     """Raise a ValueError naming the line where ``times`` do not increase."""
     bad = np.flatnonzero(~(np.diff(times) > 0))
@@ -207,6 +282,90 @@ def _check_times(times, lines, path):
             f"{path}, line {lines[i + 1]}: the time column goes from "
             f"{times[i]!r} to {times[i + 1]!r}; times must increase strictly."
         )
+
+
+def _header_and_first_row(path, lines, *, delimiter, header):
+    """Read the header (if any) and the first data row from the line stream.
+
+    Returns ``(separator, names or None, (line number, cells) of the first
+    data row)``.
+    """
+    first = next(lines, None)
+    if first is None:
+        raise ValueError(f"{path}: the file holds no data rows.")
+    sep = _sniff_delimiter(first[1]) if delimiter is None else delimiter
+    names, row = None, first
+    if header == "infer":
+        cells = _split_line(first[1], sep)
+        if not all(_is_number(c) for c in cells if c):
+            names, row = cells, None
+    elif header is not None:
+        line, seen = first, 1
+        while seen <= header:
+            line = next(lines, None)
+            if line is None:
+                raise ValueError(f"{path}: header={header}, but it has {seen} rows.")
+            seen += 1
+        names, row = _split_line(line[1], sep), None
+    if names is not None and sep is not None and len(names) > 1 and not names[-1]:
+        names = names[:-1]  # a trailing delimiter
+    if row is None:
+        row = next(lines, None)
+        if row is None:
+            raise ValueError(f"{path}: the file holds a header but no data rows.")
+    return sep, names, row
+
+
+def _row_cells(line, sep):
+    cells = _split_line(line, sep, strip=False)
+    if sep is not None and len(cells) > 1 and not cells[-1].strip():
+        cells = cells[:-1]  # a trailing delimiter
+    return cells
+
+
+def _check_names(path, names, width):
+    if len(names) != width:
+        raise ValueError(
+            f"{path}: the header has {len(names)} names but the rows have "
+            f"{width} values."
+        )
+    seen = set()
+    for name in names:
+        if name in seen:
+            raise ValueError(
+                f"{path}: the header names the column {name!r} twice; "
+                "columns are matched by name across files."
+            )
+        seen.add(name)
+
+
+def _match_channels(names, expected, path, source):
+    """Positions in ``names`` of the channels ``expected``, or a clear error.
+
+    ``names`` are the channel names of the file ``path`` (None without a
+    header); ``expected`` those of ``source`` (the first file, or a model).
+    Every expected channel must be there, and no other.
+    """
+    if names is None:
+        raise ValueError(
+            f"{path} has no header row, but {source} names its channels "
+            f"({list(expected)!r}); channels are matched by name, so every file "
+            "needs the header."
+        )
+    missing = [n for n in expected if n not in names]
+    extra = [n for n in names if n not in expected]
+    if missing or extra:
+        what = []
+        if missing:
+            what.append(f"lacks the channel(s) {missing!r}")
+        if extra:
+            what.append(f"has the channel(s) {extra!r}")
+        raise ValueError(
+            f"{path}: the header {list(names)!r} {' and '.join(what)}, but "
+            f"{source} has the channels {list(expected)!r}; every file must "
+            "have the same named channels (in any order)."
+        )
+    return [names.index(n) for n in expected]
 
 
 def _read_table(
@@ -220,24 +379,57 @@ def _read_table(
     time_column=None,
     reference=None,
 ):
-    """Read one trial file.
+    """Read one trial file, streaming its rows into one float array.
 
-    Returns ``(array (T, m), channel names or None, times or None)``.
-    Without ``reference`` (the first file) the channels are the columns
-    chosen by ``usecols`` but the time column. With ``reference = (names,
-    time name, first file)`` from a first file that had a header, the
-    channels and the time column are found by name in this file.
+    Returns ``(array (T, m), channel names or None, times or None, name of
+    the time column or None)``. The columns are those chosen by ``usecols``
+    but the time column. With ``reference = (names, time name, source)``
+    (the channels of the first file, or of a model) the channels are found
+    by name in this file and put in the order of ``names``; a channel
+    missing or one too many raises a ``ValueError`` naming both.
     """
-    names, rows, lines, width = _parse_table(
-        path, delimiter=delimiter, header=header, comment=comment, encoding=encoding
+    _check_prefix(path, encoding)
+    lines = _text_lines(path, comment, encoding)
+    sep, names, (n0, line0) = _header_and_first_row(
+        path, lines, delimiter=delimiter, header=header
     )
+    cells0 = _row_cells(line0, sep)
+    width = len(cells0)
+    if names is not None:
+        _check_names(path, names, width)
     t = None
-    if reference is not None:
-        names0, time_name0, file0 = reference
-        cols = _match_by_name(names, names0, path, file0)
-        if time_name0 is not None:
-            t = _match_by_name(names, [time_name0], path, file0)[0]
+    if reference is not None and reference[0] is not None:
+        names0, time_name0, source = reference
+        if names is not None and time_name0 is not None:
+            if time_name0 not in names:
+                raise ValueError(
+                    f"{path}: the header {names!r} lacks the time column "
+                    f"{time_name0!r}, which {source} has."
+                )
+            t = names.index(time_name0)
+        elif time_column is not None:
+            t = _column_index(time_column, width, names, str(path), "time_column")
+        if usecols is None or isinstance(usecols, slice):
+            cols = [j for j in _select_columns(usecols, width, names, str(path))]
+            cols = [j for j in cols if j != t]
+            own = None if names is None else [names[j] for j in cols]
+            cols = [cols[i] for i in _match_channels(own, names0, path, source)]
+        else:  # columns chosen by the user: the same names must be there
+            if names is None:
+                _match_channels(None, names0, path, source)
+            absent = [n for n in names0 if n not in names]
+            if absent:
+                raise ValueError(
+                    f"{path}: the header {names!r} lacks the channel(s) "
+                    f"{absent!r}, which {source} has."
+                )
+            cols = [names.index(n) for n in names0]
     else:
+        if reference is not None and names is not None:
+            raise ValueError(
+                f"{path} has a header row ({names!r}), but {reference[2]} has "
+                "none; every file needs the same header."
+            )
         cols = _select_columns(usecols, width, names, str(path))
         if time_column is not None:
             t = _column_index(time_column, width, names, str(path), "time_column")
@@ -246,14 +438,67 @@ def _read_table(
         raise ValueError(
             f"{path}: usecols={usecols!r} (without the time column) selects no column."
         )
+    use = cols if t is None else [t, *cols]
+    everything = use == list(range(width))
+    bound = _line_count_bound(path)
+    _check_fits_in_memory(path, bound, len(use), "its values")
+    values = np.empty((bound, len(cols)))
+    stamps = None if t is None else np.empty(bound)
+    numbers = np.empty(bound, dtype=np.int64)
+    filled = 0
+
+    def flush(chunk, rows):
+        nonlocal filled
+        texts = " ".join(text for _, text in chunk)
+        block = None
+        if not _ODD_CHARACTERS.search(texts):
+            try:
+                block = np.array(
+                    rows if everything else [[c[j] for j in use] for c in rows],
+                    dtype=float,
+                )
+            except ValueError:
+                block = None
+        if block is None or np.isinf(block).any():
+            for (n, _), cells in zip(chunk, rows, strict=True):
+                error = _bad_cell(path, n, cells, use)
+                if error is not None:
+                    raise error
+            if block is None:  # odd characters outside the chosen columns
+                block = np.array([[c[j] for j in use] for c in rows], dtype=float)
+        k = len(rows)
+        if stamps is None:
+            values[filled : filled + k] = block
+        else:
+            stamps[filled : filled + k] = block[:, 0]
+            values[filled : filled + k] = block[:, 1:]
+        numbers[filled : filled + k] = [n for n, _ in chunk]
+        filled += k
+
+    chunk, rows = [(n0, line0)], [cells0]
+    for n, line in lines:
+        cells = _row_cells(line, sep)
+        if len(cells) != width:
+            raise ValueError(
+                f"{path}, line {n}: {len(cells)} values, but the first data row "
+                f"has {width}; every row of a trial must have the same columns."
+            )
+        chunk.append((n, line))
+        rows.append(cells)
+        if len(rows) == _CHUNK_ROWS:
+            flush(chunk, rows)
+            chunk, rows = [], []
+    if rows:
+        flush(chunk, rows)
+    values.resize((filled, len(cols)), refcheck=False)
     times = None
-    if t is not None:
-        times = _to_float(rows, [t], lines, path)[:, 0]
-        _check_times(times, lines, path)
-    out = _to_float(rows, cols, lines, path)
+    if stamps is not None:
+        stamps.resize(filled, refcheck=False)
+        times = stamps
+        _check_times(times, numbers, path)
     channel_names = None if names is None else [names[j] for j in cols]
     time_name = None if names is None or t is None else names[t]
-    return out, channel_names, times, time_name
+    return values, channel_names, times, time_name
 
 
 def _from_regex(regex, text, what, path):
@@ -405,23 +650,6 @@ def _unread_warning(root, groups, n_hidden):
         UnreadFilesWarning,
         stacklevel=3,
     )
-
-
-def _match_by_name(columns, names0, file, file0):
-    """Positions in this file of the first file's channel names, or an error."""
-    if columns is None:
-        raise ValueError(
-            f"{file} has no header row, but {file0} has one ({names0!r}); "
-            "channels are matched by name, so every file needs the header (or "
-            "pass header=None to read every file by position)."
-        )
-    missing = [n for n in names0 if n not in columns]
-    if missing:
-        raise ValueError(
-            f"{file}: the header {columns!r} lacks {missing!r}, which {file0} "
-            "has; every trial must have the same named channels."
-        )
-    return [columns.index(n) for n in names0]
 
 
 def read_trials(
@@ -736,13 +964,7 @@ def read_trials(
         )
         if not data:
             names0 = columns
-            if columns is not None:
-                reference = (columns, time_name, file)
-        elif names0 is None and columns is not None:
-            raise ValueError(
-                f"{file} has a header row ({columns!r}), but {filenames[0]} has "
-                "none; every file needs the same header."
-            )
+            reference = (columns, time_name, file)
         if data and motion.shape[1] != data[0].shape[1]:
             raise ValueError(
                 f"{file}: {motion.shape[1]} channels, but {filenames[0]} has "
@@ -857,12 +1079,17 @@ def _parse_ts_values(text, path, n, channel, missing):
                 )
             values.append(math.nan)
             continue
-        try:
-            values.append(float(cell))
-        except ValueError:
+        error = _bad_cell(f"{path}, line {n}, channel {channel}", None, [cell], [0])
+        if error is not None:
+            raise error
+        value = float(cell)
+        if missing == "raise" and math.isnan(value):
             raise ValueError(
-                f"{path}, line {n}, channel {channel}: non-numeric value {cell!r}."
-            ) from None
+                f"{path}, line {n}, channel {channel}: a missing value {cell!r}. "
+                "Motions must be finite; pass missing='nan' to read it as NaN "
+                "and interpolate or drop it before fitting."
+            )
+        values.append(value)
     return values
 
 
@@ -926,7 +1153,9 @@ def read_ts(path, *, missing="raise", encoding="utf-8", return_X_y=False):
         raise ValueError(f"missing must be 'raise' or 'nan'; got {missing!r}.")
     lines = [
         (n, line.strip())
-        for n, line in enumerate(_decode(path, encoding).splitlines(), start=1)
+        for n, line in enumerate(
+            re.split(r"\r\n|\r|\n", _decode(path, encoding)), start=1
+        )
         if line.strip() and not line.lstrip().startswith("#")
     ]
     if not lines:

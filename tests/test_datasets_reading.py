@@ -1,0 +1,183 @@
+"""Tests that the readers misread nothing and account for every file."""
+
+import tracemalloc
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from skcopula.datasets import _readers, read_trials, read_ts
+
+
+def _tree(root, files):
+    """Write ``{relative path: text or bytes}`` under ``root``; return it."""
+    for rel, text in files.items():
+        path = root / rel
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if isinstance(text, bytes):
+            path.write_bytes(text)
+        else:
+            path.write_text(text, encoding="utf-8")
+    return root
+
+
+ROWS = "1,2\n3,5\n4,4\n"
+
+
+# -- point 3: headers must agree across files ---------------------------------
+
+
+def test_read_trials_first_file_lacking_a_channel_is_refused(tmp_path):
+    """The first file lacks 'z' that the others have: an error naming both."""
+    _tree(
+        tmp_path,
+        {
+            "a/1.csv": "x,y\n1,2\n3,4\n",
+            "a/2.csv": "x,y,z\n1,2,3\n3,4,5\n",
+            "b/1.csv": "x,y,z\n1,2,3\n3,4,5\n",
+        },
+    )
+    with pytest.raises(ValueError, match=r"a/2.csv: .* has the channel\(s\) \['z'\]"):
+        read_trials(tmp_path)
+    with pytest.raises(ValueError, match=r"but \S+a/1.csv has the channels"):
+        read_trials(tmp_path)
+
+
+def test_read_trials_header_disagreement_names_both_files(tmp_path):
+    """A later file lacking a name is refused with both files named."""
+    _tree(tmp_path, {"a/1.csv": "x,y\n1,2\n3,4\n", "b/1.csv": "x,w\n1,2\n3,4\n"})
+    with pytest.raises(ValueError, match=r"b/1.csv: .*lacks .*'y'.*a/1.csv"):
+        read_trials(tmp_path)
+
+
+# -- point 6: the number parser refuses what a CSV reader should --------------
+
+
+@pytest.mark.parametrize(
+    "cell", ["1_000", "\u0664", "\uff14", "1\u00a02", "1\x0b"], ids=repr
+)
+def test_read_trials_refuses_numbers_float_alone_would_take(tmp_path, cell):
+    """Digit separators, non-ASCII digits and odd spaces are refused by line."""
+    assert isinstance(float(cell.replace("\u00a02", "")), float)  # float takes it
+    _tree(tmp_path, {"a/1.csv": f"1,2\n3,{cell}\n4,4\n", "b/1.csv": ROWS})
+    with pytest.raises(ValueError, match=r"a/1.csv, line 2, column 1: .*plain number"):
+        read_trials(tmp_path)
+
+
+def test_read_trials_refuses_overflow_to_inf(tmp_path):
+    """1e400 is not silently infinity; the file and line are named."""
+    _tree(tmp_path, {"a/1.csv": "1,2\n3,4\n1e400,4\n", "b/1.csv": ROWS})
+    with pytest.raises(ValueError, match=r"a/1.csv, line 3, column 0: '1e400' is not"):
+        read_trials(tmp_path)
+
+
+def test_read_trials_infinite_value_names_file_and_line(tmp_path):
+    """A literal inf is reported with its file and line (point 14)."""
+    _tree(tmp_path, {"a/1.csv": "1,2\n3,-inf\n4,4\n", "b/1.csv": ROWS})
+    with pytest.raises(ValueError, match=r"a/1.csv, line 2, column 1: '-inf' is not"):
+        read_trials(tmp_path)
+
+
+def test_read_trials_form_feed_does_not_split_rows(tmp_path):
+    """A form feed is refused on its own line, and later line numbers stay right."""
+    _tree(tmp_path, {"a/1.csv": "1,2\n3,4\x0c5,6\n7,8\n", "b/1.csv": ROWS})
+    with pytest.raises(ValueError, match=r"a/1.csv, line 2: 3 values"):
+        read_trials(tmp_path)
+    _tree(tmp_path, {"a/1.csv": "1 2\n3 4\x0c5\n7 8\n"})
+    with pytest.raises(ValueError, match=r"a/1.csv, line 2, column 1: '4\\x0c5'"):
+        read_trials(tmp_path)
+    _tree(tmp_path, {"a/1.csv": "# c\x0c\n1,2\n3,4\nx,6\n"})
+    with pytest.raises(ValueError, match=r"a/1.csv, line 4, column 0: non-numeric"):
+        read_trials(tmp_path)
+
+
+def _ts(tmp_path, value):
+    path = tmp_path / "x.ts"
+    path.write_text(
+        f"@problemName x\n@univariate true\n@classLabel true a\n@data\n1,2,{value}:a\n"
+    )
+    return path
+
+
+@pytest.mark.parametrize("value", ["NaN", "nan", "inf", "-Infinity", "1e400"])
+def test_read_ts_missing_raise_refuses_literal_nan_and_inf(tmp_path, value):
+    """missing='raise' refuses NaN and inf written out, not only '?'."""
+    with pytest.raises(ValueError, match=r"x.ts, line 5, channel 0"):
+        read_ts(_ts(tmp_path, value))
+
+
+def test_read_ts_missing_nan_reads_literal_nan_refuses_inf(tmp_path):
+    data = read_ts(_ts(tmp_path, "NaN"), missing="nan")
+    assert np.isnan(data.data[0][2, 0])
+    with pytest.raises(ValueError, match=r"line 5, channel 0: .*not finite"):
+        read_ts(_ts(tmp_path, "inf"), missing="nan")
+    with pytest.raises(ValueError, match=r"line 5, channel 0: .*plain number"):
+        read_ts(_ts(tmp_path, "1_0"), missing="nan")
+
+
+# -- point 12: memory -----------------------------------------------------------
+
+
+def _csv(path, n_rows, n_channels=8, seed=0):
+    rng = np.random.default_rng(seed)
+    with open(path, "w") as f:
+        f.write(",".join(f"c{j}" for j in range(n_channels)) + "\n")
+        np.savetxt(f, rng.normal(size=(n_rows, n_channels)), fmt="%.6f", delimiter=",")
+    return path
+
+
+def test_read_trials_peak_memory_at_most_three_times_the_file(tmp_path):
+    """Reading streams: the peak stays below three times the file's size."""
+    (tmp_path / "a").mkdir()
+    _csv(tmp_path / "a" / "1.csv", 30000)
+    size = (tmp_path / "a" / "1.csv").stat().st_size
+    tracemalloc.start()
+    try:
+        read_trials(tmp_path)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak < 3 * size, (peak, size)
+
+
+def test_read_trials_too_large_for_memory_names_the_file(tmp_path, monkeypatch):
+    """A file whose values would not fit in memory is refused, named, up front."""
+    _tree(tmp_path, {"a/1.csv": ROWS * 100, "b/1.csv": ROWS})
+    monkeypatch.setattr(_readers, "_available_memory", lambda: 1000)
+    with pytest.raises(ValueError, match=r"a/1.csv: its values of up to 301 rows"):
+        read_trials(tmp_path)
+
+
+def test_binary_check_reads_only_a_prefix(tmp_path):
+    """A sparse file of NUL bytes is refused from its first bytes alone."""
+    _tree(tmp_path, {"b/1.csv": ROWS})
+    big = tmp_path / "a" / "1.csv"
+    big.parent.mkdir()
+    with open(big, "wb") as f:
+        f.truncate(256 * 2**20)
+    tracemalloc.start()
+    try:
+        with pytest.raises(ValueError, match=r"a/1.csv: this looks like a binary"):
+            read_trials(tmp_path)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak < 2**20
+
+
+# -- point 14: UTF-16 hint, natural sort of odd digits -------------------------
+
+
+def test_utf16_file_gets_the_encoding_hint(tmp_path):
+    _tree(tmp_path, {"a/1.csv": "x,y\n1,2\n3,4\n".encode("utf-16"), "b/1.csv": ROWS})
+    with pytest.raises(ValueError, match=r"a/1.csv: .*pass encoding='utf-16'"):
+        read_trials(tmp_path)
+    (tmp_path / "b" / "1.csv").write_text("x,y\n1,2\n3,4\n", encoding="utf-16")
+    assert read_trials(tmp_path, encoding="utf-16").channel_names == ["x", "y"]
+
+
+def test_natural_sort_of_superscript_digits(tmp_path):
+    """A file named '²' (str.isdigit but not int) is sorted, not a crash."""
+    _tree(tmp_path, {"a/\u00b2.csv": ROWS, "a/2.csv": ROWS, "a/10.csv": ROWS})
+    b = read_trials(tmp_path)
+    assert [Path(f).name for f in b.filenames] == ["2.csv", "10.csv", "\u00b2.csv"]
