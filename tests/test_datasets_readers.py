@@ -644,5 +644,7 @@ def test_read_trials_symlink_loop_read_once(tmp_path):
     """A symbolic link back to the root is not walked twice (nor forever)."""
     _tree(tmp_path, {"a/1.txt": ROWS, "b/1.txt": ROWS})
     (tmp_path / "a" / "loop").symlink_to(tmp_path, target_is_directory=True)
-    b = read_trials(tmp_path)
+    with pytest.warns(UnreadFilesWarning, match=r"read under its own name \(a/loop\)"):
+        b = read_trials(tmp_path)
     assert len(b.data) == 2 and b.target_names == ["a", "b"]
+    assert b.unread == ["a/loop"]

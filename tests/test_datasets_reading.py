@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from skcopula.datasets import _readers, read_trials, read_ts
+from skcopula.exceptions import UnreadFilesWarning
 
 
 def _tree(root, files):
@@ -181,3 +182,37 @@ def test_natural_sort_of_superscript_digits(tmp_path):
     _tree(tmp_path, {"a/\u00b2.csv": ROWS, "a/2.csv": ROWS, "a/10.csv": ROWS})
     b = read_trials(tmp_path)
     assert [Path(f).name for f in b.filenames] == ["2.csv", "10.csv", "\u00b2.csv"]
+
+
+# -- point 4: symbolic links ----------------------------------------------------
+
+
+def test_read_trials_symlinked_class_folder_is_an_alias(tmp_path):
+    """c -> b: class b keeps its motions, read once, and c is reported."""
+    _tree(tmp_path, {"a/1.csv": ROWS, "b/1.csv": ROWS, "b/2.csv": ROWS})
+    (tmp_path / "c").symlink_to(tmp_path / "b", target_is_directory=True)
+    with pytest.warns(UnreadFilesWarning, match=r"read under its own name \(c\)"):
+        b = read_trials(tmp_path)
+    assert b.target.tolist() == ["a", "b", "b"]
+    assert "c" in b.unread
+
+
+def test_read_trials_links_leaving_the_root_are_not_followed(tmp_path):
+    """A link to a folder outside the root is reported, never walked."""
+    root = _tree(tmp_path / "root", {"a/1.csv": ROWS, "b/1.csv": ROWS})
+    _tree(tmp_path / "elsewhere", {"x/1.csv": ROWS})
+    (root / "c").symlink_to(tmp_path / "elsewhere", target_is_directory=True)
+    (root / "d").symlink_to("/", target_is_directory=True)
+    with pytest.warns(UnreadFilesWarning, match=r"leaving the root, not followed"):
+        b = read_trials(root)
+    assert b.target_names == ["a", "b"]
+    assert {"c", "d"} <= set(b.unread)
+
+
+def test_read_trials_file_link_to_a_read_file_is_an_alias(tmp_path):
+    """A link to a file read already does not give it a second label."""
+    _tree(tmp_path, {"a/1.csv": ROWS, "b/1.csv": "1,3\n2,2\n5,1\n"})
+    (tmp_path / "a" / "2.csv").symlink_to(tmp_path / "b" / "1.csv")
+    with pytest.warns(UnreadFilesWarning, match=r"a/2.csv"):
+        b = read_trials(tmp_path)
+    assert b.target.tolist() == ["a", "b"]

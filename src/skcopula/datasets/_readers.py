@@ -539,25 +539,27 @@ def _walk(root):
     """Every entry under ``root``, sorted into what a reader must account for.
 
     Returns a dict of lists of paths: ``files`` (regular files, through
-    symbolic links too), ``hidden`` (entries whose name starts with a dot,
-    not descended into), ``broken`` (symbolic links to nothing), ``other``
-    (sockets, devices, ...), ``empty`` (folders with no visible entry).
-    A symbolic link back to a folder already walked is not walked twice.
+    symbolic links to files too), ``hidden`` (entries whose name starts with
+    a dot, not descended into), ``broken`` (symbolic links to nothing),
+    ``other`` (FIFOs, sockets, devices, ...), ``empty`` (folders with no
+    visible entry), ``alias`` (symbolic links to a folder under ``root``,
+    which is read under its own name, or to a file read already) and
+    ``outside`` (symbolic links to a folder outside ``root``: never walked).
+    A folder that cannot be listed raises a ``ValueError`` naming it.
     """
-    found = {k: [] for k in ("files", "hidden", "broken", "other", "empty")}
-    visited = set()
+    found = {
+        k: [] for k in ("files", "hidden", "broken", "other", "empty", "alias", "outside")
+    }
+    real_root = root.resolve()
     stack = [root]
     while stack:
         folder = stack.pop()
-        real = folder.resolve()
-        if real in visited:
-            continue
-        visited.add(real)
         try:
             entries = sorted(folder.iterdir())
         except OSError as exc:
             raise ValueError(
-                f"{folder}: the folder cannot be listed ({exc.strerror or exc})."
+                f"{folder}: the folder cannot be listed ({exc.strerror or exc}); "
+                "give it read permission or move it out of the dataset."
             ) from exc
         visible = 0
         for entry in entries:
@@ -566,8 +568,13 @@ def _walk(root):
             elif entry.is_symlink() and not entry.exists():
                 found["broken"].append(entry)
             elif entry.is_dir():
-                stack.append(entry)
                 visible += 1
+                if not entry.is_symlink():
+                    stack.append(entry)
+                elif entry.resolve().is_relative_to(real_root):
+                    found["alias"].append(entry)
+                else:
+                    found["outside"].append(entry)
             elif entry.is_file():
                 found["files"].append(entry)
                 visible += 1
@@ -575,6 +582,16 @@ def _walk(root):
                 found["other"].append(entry)
         if not visible and folder != root:
             found["empty"].append(folder)
+    # one real file, read once: a plain file before any link to it
+    seen, files = set(), []
+    for f in sorted(found["files"], key=lambda f: (f.is_symlink(), str(f))):
+        real = f.resolve()
+        if real in seen:
+            found["alias"].append(f)
+        else:
+            seen.add(real)
+            files.append(f)
+    found["files"] = sorted(files)
     return found
 
 
@@ -678,7 +695,11 @@ def read_trials(
     :class:`~skcopula.exceptions.UnreadFilesWarning` (and in the Bunch's
     ``unread``). Entries whose name starts with a dot (``.DS_Store``,
     ``.ipynb_checkpoints``, ``.git``) are ignored without a warning, and
-    listed in ``unread`` too. See :ref:`reading-recordings` for the rules.
+    listed in ``unread`` too. A symbolic link to a folder under ``path``
+    (or to a file read already) is an alias: the real folder is read once,
+    under its own name, and the link is warned about and listed in
+    ``unread``; a link to a folder outside ``path`` is never followed (and
+    warned about). See :ref:`reading-recordings` for the rules.
 
     Parameters
     ----------
@@ -732,8 +753,9 @@ def read_trials(
         among the non-comment rows (rows above it are skipped). Header names
         become ``channel_names``, and channels are matched by name across
         files: a file whose columns come in another order is re-ordered to
-        the first file's, and a file that lacks a name, or has no header
-        while the first has one, raises a ``ValueError``.
+        the first file's order; a file that lacks one of its channels or has
+        one more, or has no header while the first has one, raises a
+        ``ValueError`` naming both files.
     time_column : int or str, default=None
         A column of time stamps (index or header name, in seconds): dropped
         from the channels, returned per trial in ``times``, and its median
@@ -862,6 +884,12 @@ def read_trials(
     unread["broken symbolic link(s)"] = [rel(p) for p in found["broken"]]
     unread["special file(s)"] = [rel(p) for p in found["other"]]
     unread["empty folder(s)"] = [rel(p) + "/" for p in found["empty"]]
+    unread["symbolic link(s) to a folder or file read under its own name"] = [
+        rel(p) for p in found["alias"]
+    ]
+    unread["symbolic link(s) leaving the root, not followed"] = [
+        rel(p) for p in found["outside"]
+    ]
 
     used_layout = None
     if manifest is not None and "manifest" in (label_from, subject_from):
