@@ -27,6 +27,8 @@ import pkgutil
 from functools import cache
 from pathlib import Path
 
+from ._atomic import write_atomic
+
 __all__ = ["load_model", "save_model", "trusted_types"]
 
 #: Classes outside skcopula that its fitted estimators hold.
@@ -131,18 +133,14 @@ def save_model(model, path, *, reading_options=None):
                 f"None; got {value!r}."
             )
     path = Path(path)
-    tmp = path.with_name(f".{path.name}.tmp")
     content = {
         "format": _FORMAT,
         "skcopula_version": __version__,
         "reading_options": options,
         "model": model,
     }
-    try:
-        _skops().dump(content, tmp)
-        tmp.replace(path)
-    finally:
-        tmp.unlink(missing_ok=True)
+    sio = _skops()
+    write_atomic(path, lambda tmp: sio.dump(content, tmp))
     return path
 
 

@@ -2,13 +2,13 @@
 
 import hashlib
 import os
-import tempfile
 import zipfile
 from pathlib import Path
 
 import numpy as np
 from sklearn.utils import Bunch
 
+from .._atomic import temporary_path, write_atomic
 from ._readers import read_ts
 
 __all__ = ["fetch_uea", "get_data_home"]
@@ -71,21 +71,9 @@ MAX_EXPANSION_RATIO = 200
 MAX_EXTRACTED_BYTES = 4 << 30
 
 
-def _temporary(folder, name):
-    """A fresh hidden name in ``folder`` for writing ``name`` before a rename."""
-    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".part", dir=folder)
-    os.close(fd)
-    return Path(tmp)
-
-
 def _write_atomic(path, text):
     """Write ``text`` to ``path`` through a temporary file and a rename."""
-    tmp = _temporary(path.parent, path.name)
-    try:
-        tmp.write_text(text)
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
+    write_atomic(path, lambda tmp: Path(tmp).write_text(text))
 
 
 def _verify_zip(path, url):
@@ -123,7 +111,7 @@ def _download(name, folder, url, known_hash):
         expected, source = stored.read_text().strip(), str(stored)
     if expected is not None:
         expected = expected.split(":", 1)[-1].lower()
-    tmp = _temporary(folder, f"{name}.zip")
+    tmp = temporary_path(folder, f"{name}.zip")
     tmp.unlink()  # pooch would take an existing file for a finished download
     try:
         try:
@@ -224,7 +212,7 @@ def _extract(name, zip_path, folder):
         temporaries = {}
         try:
             for base, info in chosen.items():
-                tmp = _temporary(folder, wanted[base])
+                tmp = temporary_path(folder, wanted[base])
                 temporaries[base] = tmp
                 limit -= _copy_member(archive, info, tmp, limit)
             for base, tmp in temporaries.items():

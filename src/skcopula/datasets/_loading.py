@@ -8,15 +8,22 @@ file or a folder of them (:func:`~skcopula.datasets.read_ts`).
 (``skcopula predict``).
 """
 
-import shutil
-import tempfile
+import os
 from pathlib import Path
 
 import numpy as np
 from sklearn.utils import Bunch
 
 from ._generator import make_hand_motions
-from ._readers import read_trials, read_ts
+from ._readers import (
+    _matches,
+    _natural_key,
+    _read_table,
+    _unread_warning,
+    _walk,
+    read_trials,
+    read_ts,
+)
 
 __all__ = ["BUILTIN_DATASETS", "load_dataset", "read_recordings"]
 
@@ -223,6 +230,7 @@ def load_dataset(
 def read_recordings(
     paths,
     *,
+    channel_names=None,
     header="infer",
     time_column=None,
     pattern="*",
@@ -232,11 +240,26 @@ def read_recordings(
 ):
     """Read unlabelled recordings, one motion per file.
 
+    Every file is read, refused (a ``ValueError`` naming it) or warned about
+    (an :class:`~skcopula.exceptions.UnreadFilesWarning` naming it, and the
+    result's ``unread``), with the rules of
+    :func:`~skcopula.datasets.read_trials`.
+
     Parameters
     ----------
-    paths : list of str or Path
+    paths : str, Path or list of them
         Files, or folders whose files (matching ``pattern``, at any depth,
-        hidden ones left out) are read in natural order.
+        hidden ones left out) are read in natural order. One path may be
+        given alone.
+    channel_names : list of str, default=None
+        The channels every file must have, in the order returned: those a
+        model was trained with (its ``feature_names_in_``). Every file is
+        matched to them by name (its columns re-ordered); a file lacking one
+        of them, having one more, or without a header raises a
+        ``ValueError`` naming the file and the channel. None: the first
+        file's header (if any) gives the names and every other file is
+        matched to it the same way; files without a header are read by
+        position.
     header : "infer", int or None, default="infer"
         As for :func:`load_dataset`; every option is, so that the options a
         model was trained with can be reused.
@@ -254,8 +277,22 @@ def read_recordings(
     Returns
     -------
     data : Bunch
-        ``data`` (list of motions), ``filenames`` (the file of every motion)
-        and ``channel_names``.
+        ``data`` (list of motions), ``filenames`` (the file of every motion),
+        ``channel_names`` (the names of the columns of ``data``, or None) and
+        ``unread`` (entries of the folders that were not read).
+
+    Raises
+    ------
+    ValueError
+        If a path does not exist, a folder holds no file to read or cannot
+        be listed, a file is malformed, or its channels do not match.
+
+    Warns
+    -----
+    UnreadFilesWarning
+        When entries of a folder are not read: files ``pattern`` does not
+        match, FIFOs and other special files, symbolic links to folders (or
+        files) read under their own name or leaving the folder.
 
     Examples
     --------
@@ -263,52 +300,89 @@ def read_recordings(
     >>> from pathlib import Path
     >>> from skcopula.datasets import read_recordings
     >>> root = Path(tempfile.mkdtemp())
-    >>> _ = (root / "a.csv").write_text("1, 2\\n2, 4\\n3, 5\\n")
-    >>> rec = read_recordings([root])
-    >>> rec.data[0].shape, Path(rec.filenames[0]).name
-    ((3, 2), 'a.csv')
+    >>> _ = (root / "a.csv").write_text("x,y\\n1,2\\n2,4\\n3,5\\n")
+    >>> _ = (root / "b.csv").write_text("y,x\\n20,10\\n40,20\\n50,30\\n")
+    >>> rec = read_recordings(root, channel_names=["x", "y"])
+    >>> rec.data[1][:, 0].tolist(), Path(rec.filenames[1]).name
+    ([10.0, 20.0, 30.0], 'b.csv')
     """
-    files = []
+    if isinstance(paths, str | os.PathLike):
+        paths = [paths]
+    elif not isinstance(paths, list | tuple):
+        paths = list(paths)
+    if not paths:
+        raise ValueError("read_recordings needs at least one file or folder.")
+    files, unread = [], {}
     for path in map(Path, paths):
         if path.is_dir():
-            found = sorted(
-                f
-                for f in path.rglob(pattern)
-                if f.is_file()
-                and not any(p.startswith(".") for p in f.relative_to(path).parts)
-            )
-            if not found:
+            found = _walk(path)
+            rel = lambda p, path=path: p.relative_to(path).as_posix()  # noqa: E731
+            for link in found["broken"]:
+                if _matches(rel(link), pattern):
+                    raise ValueError(
+                        f"{link} is a broken symbolic link (to "
+                        f"{os.readlink(link)}); remove it or restore its target."
+                    )
+            chosen = [f for f in found["files"] if _matches(rel(f), pattern)]
+            groups = {
+                f"file(s) not matching pattern {pattern!r}": [
+                    f for f in found["files"] if not _matches(rel(f), pattern)
+                ],
+                "broken symbolic link(s)": found["broken"],
+                "special file(s)": found["other"],
+                "symbolic link(s) to a folder or file read under its own name": (
+                    found["alias"]
+                ),
+                "symbolic link(s) leaving the folder, not followed": found["outside"],
+            }
+            for reason, entries in groups.items():
+                unread.setdefault(reason, []).extend(str(p) for p in entries)
+            if not chosen:
                 raise ValueError(f"{path} holds no file matching {pattern!r}.")
-            files.extend(found)
+            files.extend(sorted(chosen, key=lambda f: _natural_key(rel(f))))
         elif path.is_file():
             files.append(path)
+        elif path.exists():
+            raise ValueError(f"{path} is not a regular file (a FIFO or a device?).")
         else:
             raise ValueError(f"{path}: no such file or folder.")
-    # One read_trials call on copies in one class folder, so that every
-    # reading rule (header matching, time column, decoding) is the reader's.
-    with tempfile.TemporaryDirectory() as tmp:
-        folder = Path(tmp) / "recordings"
-        folder.mkdir()
-        for i, file in enumerate(files):
-            shutil.copyfile(file, folder / f"{i:07d}{file.suffix}")
-        options = dict(
-            header=header,
-            time_column=time_column,
-            delimiter=delimiter,
-            encoding=encoding,
+    _unread_warning(", ".join(map(str, paths)), unread, 0, reader="read_recordings")
+    options = _trial_options(
+        "*",
+        drop_columns,
+        dict(header=header, time_column=time_column, delimiter=delimiter),
+    )
+    reading = dict(
+        delimiter=options.get("delimiter"),
+        header=options.get("header", "infer"),
+        usecols=options.get("usecols"),
+        comment="#",
+        encoding=encoding,
+        time_column=time_column,
+    )
+    reference = None
+    if channel_names is not None:
+        channel_names = [str(c) for c in channel_names]
+        reference = (channel_names, None, "the model")
+    data, names = [], channel_names
+    for file in files:
+        motion, columns, _, time_name = _read_table(
+            file, reference=reference, **reading
         )
-        try:
-            bunch = read_trials(tmp, **_trial_options("*", drop_columns, options))
-        except ValueError as exc:  # name the user's file, not the copy
-            text = str(exc)
-            for i, file in enumerate(files):
-                text = text.replace(str(folder / f"{i:07d}{file.suffix}"), str(file))
-            raise ValueError(text) from None
-    order = [int(Path(f).stem) for f in bunch.filenames]
+        if reference is None:
+            names = columns
+            reference = (columns, time_name, file)
+        elif data and motion.shape[1] != data[0].shape[1]:
+            raise ValueError(
+                f"{file}: {motion.shape[1]} channels, but {files[0]} has "
+                f"{data[0].shape[1]}; every recording must have the same channels."
+            )
+        data.append(motion)
     out = Bunch(
-        data=bunch.data,
-        filenames=[str(files[i]) for i in order],
-        channel_names=bunch.get("channel_names"),
+        data=data,
+        filenames=[str(f) for f in files],
+        channel_names=names,
+        unread=sorted(p for entries in unread.values() for p in entries),
     )
     _check_complete(out, "recordings")
     return out

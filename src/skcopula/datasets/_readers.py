@@ -548,7 +548,8 @@ def _walk(root):
     A folder that cannot be listed raises a ``ValueError`` naming it.
     """
     found = {
-        k: [] for k in ("files", "hidden", "broken", "other", "empty", "alias", "outside")
+        k: []
+        for k in ("files", "hidden", "broken", "other", "empty", "alias", "outside")
     }
     real_root = root.resolve()
     stack = [root]
@@ -645,7 +646,7 @@ def _detect_layout(rels, root):
     )
 
 
-def _unread_warning(root, groups, n_hidden):
+def _unread_warning(root, groups, n_hidden, reader="read_trials"):
     """Warn about files left unread, naming them; ``groups`` maps reason -> paths."""
     groups = {reason: paths for reason, paths in groups.items() if paths}
     if not groups:
@@ -661,7 +662,7 @@ def _unread_warning(root, groups, n_hidden):
         else ""
     )
     warnings.warn(
-        f"read_trials read no data from {total} entr{'y' if total == 1 else 'ies'} "
+        f"{reader} read no data from {total} entr{'y' if total == 1 else 'ies'} "
         f"under {root}: {'; '.join(parts)}.{hidden} The Bunch lists them in "
         "'unread'.",
         UnreadFilesWarning,

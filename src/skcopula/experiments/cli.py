@@ -22,6 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .._atomic import temporary_path, write_all, write_atomic
+from ..exceptions import UnreadFilesWarning
 from .registry import available_methods, get_method, make_method
 from .runner import PAPER_METHOD, PROTOCOLS, default_methods, run_benchmark
 from .tables import markdown_table, reference_k, summarize
@@ -29,6 +31,11 @@ from .tables import markdown_table, reference_k, summarize
 __all__ = ["DEFAULT_FIT_METHOD", "build_parser", "main", "parse_n_points"]
 
 DEFAULT_N_POINTS = "5,10,15,20,30"
+#: The re-sampled points ``skcopula fit`` gives a method other than
+#: :data:`DEFAULT_FIT_METHOD` when ``--n-points`` is not given;
+#: ``CopulaRecognizer`` keeps its class default (64), the model every panel
+#: table measures.
+FIT_N_POINTS = 15
 #: The method ``skcopula fit`` trains when ``--method`` is not given.
 DEFAULT_FIT_METHOD = "CopulaRecognizer"
 #: The options of :func:`~skcopula.datasets.load_dataset` that say how a
@@ -213,16 +220,25 @@ _COMMANDS = {
         ("--model", dict(type=Path, required=True, help="file to write (.skops)")),
         ("--method", dict(type=_arg_type(_method), default=DEFAULT_FIT_METHOD,
                           help=f"registered method (default: {DEFAULT_FIT_METHOD})")),
-        ("--n-points", dict(type=_int_at_least(2, ""), default=15)),
-        ("--subject", dict(help="train on one subject only")),
-        ("--seed", dict(type=int, default=0)),
-        ("--force", dict(action="store_true", help="replace --model")),
+        ("--n-points", dict(type=_int_at_least(2, ""), help="re-sampled points "
+                            f"k (default: {DEFAULT_FIT_METHOD}'s own, 64 as the "
+                            f"class; {FIT_N_POINTS} for the other methods)")),
+        ("--subject", dict(help="train on one subject only (default: all)")),
+        ("--seed", dict(type=int, default=0, help="seed of the method "
+                        "(default: 0)")),
+        ("--force", dict(action="store_true", help="replace an existing "
+                         "--model file")),
         *_READING,
     ]),
     "predict": ("recognise recordings with a saved model", [
-        ("paths", dict(nargs="+", type=Path, metavar="PATH")),
-        ("--model", dict(type=Path, required=True)),
-        ("--out", dict(type=Path, help="CSV to write (default: stdout)")),
+        ("paths", dict(nargs="+", type=Path, metavar="PATH", help="recording "
+                       "files, or folders of them (read with the model's "
+                       "options, matched to its channels by name)")),
+        ("--model", dict(type=Path, required=True, help="a model file written "
+                         "by skcopula fit")),
+        ("--out", dict(type=Path, help="CSV to write (default: stdout); never "
+                       "the model or a recording")),
+        ("--force", dict(action="store_true", help="replace an existing --out")),
     ]),
 }  # fmt: skip
 
@@ -311,21 +327,25 @@ def _out_folder(out, force, parser):
 
 
 def _write_all(files, folder):
-    """Write ``{name: writer(path)}`` to temporary names, then rename them all."""
-    done = []
-    try:
-        for name, write in files.items():
-            tmp = folder / f".{name}.tmp"
-            write(tmp)
-            done.append((tmp, folder / name))
-        for tmp, final in done:
-            os.replace(tmp, final)
-    finally:
-        for tmp, _ in done:
-            tmp.unlink(missing_ok=True)
-        for name in files:
-            (folder / f".{name}.tmp").unlink(missing_ok=True)
+    """Write ``{name: writer(path)}`` atomically into ``folder``; the names."""
+    write_all({Path(folder) / name: write for name, write in files.items()})
     return list(files)
+
+
+def _check_destination(path, parser, flag):
+    """Before any work: ``path`` can be created (folder, permission, name)."""
+    try:
+        os.fsencode(path)
+    except UnicodeError:
+        parser.error(f"{flag} {path!r}: the name cannot be encoded as a file name.")
+    if path.is_dir():
+        parser.error(f"{flag} {path} is a folder; give a file name.")
+    if not path.parent.is_dir():
+        parser.error(f"{flag} {path}: the folder {path.parent} does not exist.")
+    try:
+        temporary_path(path.parent, path.name).unlink()
+    except OSError as exc:
+        parser.error(f"{flag} {path}: cannot write to {path.parent} ({exc}).")
 
 
 def _text_writer(text):
@@ -500,23 +520,56 @@ def _run(args, parser, methods, out):
 def _fit(args, parser):
     from ..persistence import save_model
 
+    _check_destination(args.model, parser, "--model")
     if args.model.exists() and not args.force:
         parser.error(f"--model {args.model} exists; pass --force to replace it.")
-    if not args.model.parent.is_dir() or not os.access(args.model.parent, os.W_OK):
-        parser.error(f"--model {args.model}: cannot write to {args.model.parent}.")
     bunch = _load(args, parser, args.subject)
-    model = make_method(args.method, n_points=args.n_points, random_state=args.seed)
+    n_points = args.n_points
+    if n_points is None and args.method != DEFAULT_FIT_METHOD:
+        n_points = FIT_N_POINTS
+    model = make_method(args.method, n_points=n_points, random_state=args.seed)
+    X = bunch.data
+    names = bunch.get("channel_names")
+    if names is not None:  # the model keeps them: feature_names_in_
+        import pandas as pd
+
+        X = [pd.DataFrame(m, columns=names) for m in X]
     try:
-        model.fit(bunch.data, np.asarray(bunch.target))
+        model.fit(X, np.asarray(bunch.target))
     except ValueError as exc:
         parser.error(f"cannot fit {args.method} on {args.dataset}: {exc}")
     save_model(model, args.model, reading_options=_reading_options(args))
     print(
-        f"fitted {args.method} (k={args.n_points}) on {len(bunch.data)} motions of "
+        f"fitted {args.method} (k={_n_points(model)}) on {len(bunch.data)} motions of "
         f"{len(np.unique(bunch.target))} classes ({bunch.name}, {bunch.subjects}); "
         f"saved to {args.model}"
     )
     return 0
+
+
+def _n_points(model):
+    """The re-sampled points of a fitted method (its first step's, in a pipeline)."""
+    first = model.steps[0][1] if hasattr(model, "steps") else model
+    k = getattr(first, "n_points", None)
+    return "all frames" if k is None else k
+
+
+def _check_out(args, parser):
+    """Refuse an --out that would overwrite the model, a recording or a file."""
+    out = args.out
+    _check_destination(out, parser, "--out")
+    target = out.resolve()
+    if target == args.model.resolve():
+        parser.error(f"--out {out} is the model file; it is never overwritten.")
+    for path in args.paths:
+        given = path.resolve()
+        if target == given or (out.exists() and target.is_relative_to(given)):
+            parser.error(
+                f"--out {out} is one of the recordings read ({path}); it is "
+                "never overwritten."
+            )
+    if out.exists() and not args.force:
+        parser.error(f"--out {out} exists; pass --force to replace it.")
 
 
 def _scores(model, X):
@@ -535,14 +588,22 @@ def _predict(args, parser):
     from ..datasets import read_recordings
     from ..persistence import load_model
 
-    if args.out is not None and (args.out.is_dir() or not args.out.parent.is_dir()):
-        parser.error(f"--out {args.out}: give a CSV file in an existing folder.")
+    if args.out is not None:
+        _check_out(args, parser)
     try:
         model, options = load_model(args.model, return_options=True)
         options = {k: v for k, v in options.items() if k != "layout"}
-        rec = read_recordings(args.paths, **options)
-        labels = model.predict(rec.data)
-        scores = _scores(model, rec.data)
+        names = getattr(model, "feature_names_in_", None)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", UnreadFilesWarning)
+            rec = read_recordings(args.paths, channel_names=names, **options)
+        for warning in caught:
+            print(f"skcopula: warning: {warning.message}", file=sys.stderr)
+        X = rec.data
+        if names is not None:  # so that the model checks the names too
+            X = [pd.DataFrame(m, columns=list(map(str, names))) for m in X]
+        labels = model.predict(X)
+        scores = _scores(model, X)
     except (ValueError, OSError) as exc:
         parser.error(str(exc))
     table = pd.DataFrame(
@@ -553,12 +614,19 @@ def _predict(args, parser):
             "rejected": ~np.isin(labels, model.classes_),
         }
     )
+    # Labels from folder names that are not valid UTF-8 hold surrogate
+    # escapes: written back as the folder's own bytes.
+    data = table.to_csv(index=False).encode("utf-8", "surrogateescape")
     if args.out is None:
-        table.to_csv(sys.stdout, index=False)
+        sys.stdout.flush()
+        stream = getattr(sys.stdout, "buffer", None)
+        if stream is None:
+            sys.stdout.write(data.decode("utf-8", "replace"))
+        else:
+            stream.write(data)
+            stream.flush()
     else:
-        _write_all(
-            {args.out.name: lambda p: table.to_csv(p, index=False)}, args.out.parent
-        )
+        write_atomic(args.out, lambda p: Path(p).write_bytes(data))
     return 0
 
 
