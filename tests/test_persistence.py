@@ -126,3 +126,57 @@ def test_trusted_types_are_skcopula_and_listed_third_party():
         "hmmlearn.base.ConvergenceMonitor",
         "hmmlearn.hmm.GaussianHMM",
     }
+
+
+# -- issue 19, point 13: malformed model files, save refuses what load refuses --
+
+
+def _content(**parts):
+    content = {
+        "format": "skcopula-model",
+        "skcopula_version": "0",
+        "reading_options": {},
+        "model": make_method("EC"),
+    }
+    content.update(parts)
+    return {k: v for k, v in content.items() if v is not _DROP}
+
+
+_DROP = object()
+
+
+@pytest.mark.parametrize(
+    "parts, message",
+    [
+        ({"model": _DROP}, r"m.skops: this skcopula model file lacks model"),
+        ({"reading_options": _DROP}, r"m.skops: .* lacks reading_options"),
+        ({"reading_options": {"usecols": 2}}, r"m.skops: the reading option\(s\) "
+         r"\['usecols'\] are unknown"),
+        ({"model": [1, 2]}, r"m.skops: the model is a list, not an estimator"),
+        ({"reading_options": [1]}, r"m.skops: reading_options is a list"),
+    ],
+)  # fmt: skip
+def test_load_model_malformed_files_name_the_file(tmp_path, parts, message):
+    path = tmp_path / "m.skops"
+    skops_io.dump(_content(**parts), path)
+    with pytest.raises(ValueError, match=message):
+        load_model(path, return_options=True)
+
+
+def test_save_model_refuses_what_load_model_refuses(tmp_path, data):
+    """A fitted GridSearchCV (its splitter, its scorer) is refused at save."""
+    from sklearn.model_selection import GridSearchCV
+
+    X, y = data
+    search = GridSearchCV(make_method("EC"), {"copulatemplateclassifier__t": [1, 2]},
+                          cv=2).fit(X, y)  # fmt: skip
+    with pytest.raises(ValueError, match=r"StratifiedKFold.*best_estimator_"):
+        save_model(search, tmp_path / "m.skops")
+    assert not list(tmp_path.iterdir())
+    path = save_model(search.best_estimator_, tmp_path / "m.skops")
+    assert (load_model(path).predict(X) == search.predict(X)).all()
+    with pytest.raises(TypeError, match="fitted estimator"):
+        save_model([1, 2], tmp_path / "x.skops")
+    with pytest.raises(ValueError, match=r"\['usecol'\] are not options"):
+        save_model(search.best_estimator_, tmp_path / "x.skops",
+                   reading_options={"usecol": 1})  # fmt: skip

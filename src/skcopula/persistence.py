@@ -28,6 +28,7 @@ from functools import cache
 from pathlib import Path
 
 from ._atomic import write_atomic
+from .datasets._loading import READING_OPTIONS
 
 __all__ = ["load_model", "save_model", "trusted_types"]
 
@@ -49,6 +50,21 @@ def _skops():
             "Saving and loading models needs skops: pip install 'skops>=0.10'."
         ) from exc
     return skops.io
+
+
+def _version():
+    from ._version import __version__
+
+    return __version__
+
+
+def _is_estimator(model):
+    return all(hasattr(model, name) for name in ("fit", "predict", "get_params"))
+
+
+def _refused(found):
+    """The type names among ``found`` that :func:`load_model` refuses."""
+    return sorted(set(found) - set(trusted_types()))
 
 
 @cache
@@ -106,6 +122,18 @@ def save_model(model, path, *, reading_options=None):
     path : Path
         The file written.
 
+    Raises
+    ------
+    TypeError
+        If ``model`` is not an estimator, or a reading option is not a
+        plain value.
+    ValueError
+        If a reading option is not one of
+        :func:`~skcopula.datasets.load_dataset`'s, or the model holds a type
+        that :func:`load_model` does not trust (a fitted ``GridSearchCV``
+        holds its splitter and scorer: save its ``best_estimator_``). What
+        ``save_model`` writes, ``load_model`` loads.
+
     See Also
     --------
     load_model : Load it back.
@@ -125,6 +153,11 @@ def save_model(model, path, *, reading_options=None):
     """
     from ._version import __version__
 
+    if not _is_estimator(model):
+        raise TypeError(
+            f"save_model saves a fitted estimator (with fit, predict and "
+            f"get_params); got a {type(model).__name__}."
+        )
     options = {} if reading_options is None else dict(reading_options)
     for key, value in options.items():
         if not isinstance(value, str | int | float | bool | type(None)):
@@ -132,6 +165,12 @@ def save_model(model, path, *, reading_options=None):
                 f"reading_options[{key!r}] must be a str, int, float, bool or "
                 f"None; got {value!r}."
             )
+    unknown = sorted(set(options) - set(READING_OPTIONS))
+    if unknown:
+        raise ValueError(
+            f"reading_options {unknown} are not options of load_dataset; the "
+            f"known ones are {list(READING_OPTIONS)}."
+        )
     path = Path(path)
     content = {
         "format": _FORMAT,
@@ -140,7 +179,16 @@ def save_model(model, path, *, reading_options=None):
         "model": model,
     }
     sio = _skops()
-    write_atomic(path, lambda tmp: sio.dump(content, tmp))
+    data = sio.dumps(content)
+    refused = _refused(sio.get_untrusted_types(data=data))
+    if refused:  # never write a file that load_model would refuse
+        raise ValueError(
+            f"{type(model).__name__} holds types that load_model does not "
+            f"trust: {', '.join(refused)}; the file would not load. Save a "
+            "fitted estimator or pipeline of skcopula or scikit-learn (of a "
+            "search such as GridSearchCV, its best_estimator_)."
+        )
+    write_atomic(path, lambda tmp: Path(tmp).write_bytes(data))
     return path
 
 
@@ -164,8 +212,11 @@ def load_model(path, *, return_options=False):
     Raises
     ------
     ValueError
-        If the file is not a skcopula model file, or holds a type that is
-        not trusted (the message names it; nothing from the file is built).
+        If the file is not a skcopula model file, holds a type that is not
+        trusted (the message names it; nothing from the file is built), lacks
+        the model or its reading options, holds something other than an
+        estimator, or a reading option unknown to this version. The message
+        names the file.
 
     Warns
     -----
@@ -198,16 +249,44 @@ def load_model(path, *, return_options=False):
         found = sio.get_untrusted_types(file=path)
     except Exception as exc:  # noqa: BLE001 - any unreadable file
         raise ValueError(f"{path} is not a model file saved by skops: {exc}") from None
-    refused = sorted(set(found) - set(trusted_types()))
+    refused = _refused(found)
     if refused:
         raise ValueError(
             f"{path} holds types that skcopula does not trust: {', '.join(refused)}. "
             "If you trust the file's source, load it with "
             "skops.io.load(path, trusted=[...]) yourself."
         )
-    content = sio.load(path, trusted=found)
+    try:
+        content = sio.load(path, trusted=found)
+    except Exception as exc:  # noqa: BLE001 - a damaged file, any error
+        raise ValueError(f"{path}: the model file cannot be read: {exc!r}") from None
     if not isinstance(content, dict) or content.get("format") != _FORMAT:
         raise ValueError(f"{path} is a skops file but not a skcopula model file.")
+    missing = [key for key in ("model", "reading_options") if key not in content]
+    if missing:
+        raise ValueError(
+            f"{path}: this skcopula model file lacks {' and '.join(missing)}; it "
+            "is damaged or was not written by save_model."
+        )
+    model, options = content["model"], content["reading_options"]
+    if not _is_estimator(model):
+        raise ValueError(
+            f"{path}: the model is a {type(model).__name__}, not an estimator "
+            "(with fit, predict and get_params)."
+        )
+    if not isinstance(options, dict):
+        raise ValueError(
+            f"{path}: reading_options is a {type(options).__name__}, not a dict."
+        )
+    unknown = sorted(set(options) - set(READING_OPTIONS))
+    if unknown:
+        raise ValueError(
+            f"{path}: the reading option(s) {unknown} are unknown to this "
+            f"skcopula ({_version()}; the file was written by skcopula "
+            f"{content.get('skcopula_version')}); the known ones are "
+            f"{list(READING_OPTIONS)}. Read the recordings yourself with "
+            "read_recordings, or use the version that wrote the file."
+        )
     if return_options:
-        return content["model"], dict(content["reading_options"])
-    return content["model"]
+        return model, dict(options)
+    return model

@@ -42,6 +42,11 @@ READ_DEFAULTS = {
 }
 
 
+#: Every reading option of :func:`load_dataset` (what ``skcopula fit``
+#: stores with a model and ``skcopula predict`` reads recordings with).
+READING_OPTIONS = (*READ_DEFAULTS, "pattern", "drop_columns")
+
+
 def _trial_options(pattern, drop_columns, options):
     """The keyword arguments of ``read_trials`` that differ from its defaults."""
     unknown = set(options) - set(READ_DEFAULTS)

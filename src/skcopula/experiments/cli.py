@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .._atomic import temporary_path, write_all, write_atomic
+from ..datasets._loading import READING_OPTIONS
 from ..exceptions import UnreadFilesWarning
 from .registry import available_methods, get_method, make_method
 from .runner import PAPER_METHOD, PROTOCOLS, default_methods, run_benchmark
@@ -38,17 +39,6 @@ DEFAULT_N_POINTS = "5,10,15,20,30"
 FIT_N_POINTS = 15
 #: The method ``skcopula fit`` trains when ``--method`` is not given.
 DEFAULT_FIT_METHOD = "CopulaRecognizer"
-#: The options of :func:`~skcopula.datasets.load_dataset` that say how a
-#: folder of text files is read; ``fit`` stores them with the model.
-READING_OPTIONS = (
-    "layout",
-    "header",
-    "time_column",
-    "pattern",
-    "drop_columns",
-    "delimiter",
-    "encoding",
-)
 PROTOCOL_HELP = (
     "tenth: the paper's protocol, one tenth of every class trains and nine "
     "tenths test, each tenth in turn (parts shuffled with --seed); on data "
