@@ -127,3 +127,25 @@ def test_from_long_dataframe_nan_times_refused():
     df = pd.DataFrame({"id": [5, 5, 5], "time": [0, np.nan, 2], "a": [1.0, 2, 3]})
     with pytest.raises(ValueError, match=r"1 row of id 5 has a missing time"):
         from_long_dataframe(df)
+
+
+# -- issue 19, point 7 ------------------------------------------------------------
+
+
+def test_from_long_dataframe_sorts_text_times_as_numbers():
+    import pandas as pd
+
+    df = pd.DataFrame({"id": [0, 0, 0], "time": ["10", "2", "9"], "a": [3.0, 1.0, 2.0]})
+    motions, _ = from_long_dataframe(df)
+    assert motions[0]["a"].tolist() == [1.0, 2.0, 3.0]
+    df["time"] = ["10", "2", "x"]
+    with pytest.raises(ValueError, match=r"time column 'time' holds 'x' \(row 2\)"):
+        from_long_dataframe(df)
+
+
+def test_to_long_dataframe_refuses_what_its_inverse_refuses():
+    X = [np.zeros((2, 2)), np.ones((3, 2))]
+    with pytest.raises(ValueError, match=r"names the column 'a' twice"):
+        to_long_dataframe(X, channel_names=["a", "a"])
+    with pytest.raises(ValueError, match=r"ids must not be missing: the motions \[1\]"):
+        to_long_dataframe(X, ids=[1.0, np.nan])

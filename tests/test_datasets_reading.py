@@ -319,3 +319,37 @@ def test_read_recordings_matches_the_model_channels_by_name(tmp_path):
         ValueError, match=r"2.csv: .*lacks the channel\(s\) \['y'\].*the model"
     ):
         read_recordings(tmp_path / "r", channel_names=names)
+
+
+# -- point 7: manifests and labels that print alike -------------------------------
+
+
+@pytest.mark.parametrize(
+    "rows, message",
+    [
+        ("a/1.csv,x\na/1.csv,y\n", r"line 3: 'a/1.csv' is the file of line 2 again"),
+        ("a/1.csv,x\na/./1.csv,y\n", r"line 3: 'a/./1.csv' is the file of line 2"),
+        ("a/1.csv,\n", r"line 2: empty label"),
+        ("../out.csv,x\n", r"line 2: '../out.csv' is outside"),
+    ],
+)
+def test_manifest_refuses_twice_listed_empty_label_and_outside(tmp_path, rows, message):
+    root = _tree(tmp_path / "root", {"a/1.csv": ROWS})
+    _tree(tmp_path, {"out.csv": ROWS})
+    (tmp_path / "m.csv").write_text("file,label\n" + rows)
+    with pytest.raises(ValueError, match=message):
+        read_trials(root, label_from="manifest", manifest=tmp_path / "m.csv")
+
+
+@pytest.mark.parametrize(
+    "first, second", [("caf\u00e9", "cafe\u0301"), ("a", "a "), ("b", " b")], ids=repr
+)
+def test_labels_that_print_alike_are_refused(tmp_path, first, second):
+    _tree(tmp_path, {f"{first}/1.csv": ROWS, f"{second}/1.csv": ROWS})
+    with pytest.raises(ValueError, match=r"print alike"):
+        read_trials(tmp_path)
+    (tmp_path / "m.csv").write_text(
+        f"file,label\n{first}/1.csv,{first}\n{second}/1.csv,{second}\n"
+    )
+    with pytest.raises(ValueError, match=r"m.csv: the labels .* print alike"):
+        read_trials(tmp_path, label_from="manifest", manifest=tmp_path / "m.csv")

@@ -256,12 +256,27 @@ def to_long_dataframe(X, *, channel_names=None, ids=None):
         raise ValueError(
             f"channel_names has {len(channel_names)} names for {m} channels."
         )
+    taken = {"id", "time"}
+    seen = set()
+    for name in channel_names:
+        if name in seen or name in taken:
+            raise ValueError(
+                f"channel_names names the column {name!r} twice (or as id/time); "
+                "every column of the table must have its own name."
+            )
+        seen.add(name)
     lengths = motion_lengths(motions)
     if ids is None:
         ids = np.arange(len(lengths))
     ids = np.asarray(ids)
     if ids.shape != (len(lengths),):
         raise ValueError(f"ids must hold one id per motion ({len(lengths)}).")
+    missing = np.flatnonzero(pd.isna(ids))
+    if missing.size:
+        raise ValueError(
+            f"ids must not be missing: the motions {missing[:5].tolist()} have "
+            f"{_py(ids[missing[0]])!r}; from_long_dataframe refuses rows without id."
+        )
     repeated = pd.Index(ids).duplicated(keep=False)
     if repeated.any():
         dup = _py(ids[repeated][0])
@@ -277,11 +292,36 @@ def to_long_dataframe(X, *, channel_names=None, ids=None):
     return out
 
 
+def _time_keys(times, time_column):
+    """The values the frames are sorted by: numbers for a column of text.
+
+    A column of numbers written as text (``"10"``, ``"2"``) is sorted as
+    numbers, never as text (which puts 10 before 2); text that is not a
+    number raises a ``ValueError`` naming it.
+    """
+    import pandas as pd
+
+    if times.dtype.kind not in "OSU" and not isinstance(times.dtype, pd.StringDtype):
+        return times
+    numbers = pd.to_numeric(times.where(times.notna()), errors="coerce")
+    bad = numbers.isna() & times.notna()
+    if bad.any():
+        row = bad.to_numpy().nonzero()[0][0]
+        raise ValueError(
+            f"the time column {time_column!r} holds {times.iloc[row]!r} (row "
+            f"{row}), which is not a number; times written as text are sorted "
+            "as numbers. Convert the column (pd.to_numeric, pd.to_datetime) first."
+        )
+    return numbers
+
+
 def from_long_dataframe(frame, *, id_column="id", time_column="time"):
     """Convert a long DataFrame (one row per frame) to motions.
 
     Rows are grouped by ``id_column`` in order of first appearance and sorted
-    by ``time_column`` within a motion; every other column is a channel.
+    by ``time_column`` within a motion (a time column of numbers written as
+    text is sorted as numbers; text that is not a number is refused); every
+    other column is a channel.
     Nothing is dropped or merged silently: a missing id or time, or two rows
     with one id and one time, raise a ``ValueError``.
 
@@ -329,9 +369,10 @@ def from_long_dataframe(frame, *, id_column="id", time_column="time"):
             f"{', ...' if missing_id.size > 5 else ''}); every frame must "
             f"belong to a motion. Fill or drop them in column {id_column!r}."
         )
+    order = _time_keys(frame[time_column], time_column)
     motions, ids = [], []
     for key, part in frame.groupby(id_column, sort=False):
-        times = part[time_column]
+        times = order.loc[part.index]
         n_missing = int(times.isna().sum())
         if n_missing:
             key = _py(key)
@@ -348,7 +389,7 @@ def from_long_dataframe(frame, *, id_column="id", time_column="time"):
                 "a motion has one frame per time. Two motions under one id? "
                 "Give them distinct ids."
             )
-        part = part.sort_values(time_column, kind="stable")
+        part = part.iloc[np.argsort(times.to_numpy(), kind="stable")]
         motions.append(part[channels].reset_index(drop=True))
         ids.append(key)
     return motions, np.asarray(ids)

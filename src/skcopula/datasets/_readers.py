@@ -13,6 +13,7 @@ import math
 import numbers
 import os
 import re
+import unicodedata
 import warnings
 from pathlib import Path
 
@@ -525,14 +526,48 @@ def _read_manifest(manifest, root, encoding="utf-8"):
                 f"{manifest}: the manifest needs the columns 'file' and 'label' "
                 f"(and optionally 'subject'); it has {fields!r}."
             )
-    entries = []
+    entries, lines_of = [], {}
+    real_root = root.resolve()
     for n, row in enumerate(reader, start=2):
         if not row["file"]:
             raise ValueError(f"{manifest}, line {n}: empty file name.")
-        entries.append((root / row["file"], row["label"], row.get("subject"), n))
+        if not (row["label"] or "").strip():
+            raise ValueError(
+                f"{manifest}, line {n}: empty label for {row['file']!r}; every "
+                "listed file needs its class."
+            )
+        file = root / row["file"]
+        real = file.resolve()
+        if not real.is_relative_to(real_root):
+            raise ValueError(
+                f"{manifest}, line {n}: {row['file']!r} is outside {root}; the "
+                "manifest lists files under the folder it reads."
+            )
+        if real in lines_of:
+            raise ValueError(
+                f"{manifest}, line {n}: {row['file']!r} is the file of line "
+                f"{lines_of[real]} again; a trial is listed once, with one label."
+            )
+        lines_of[real] = n
+        entries.append((file, row["label"], row.get("subject"), n))
     if not entries:
         raise ValueError(f"{manifest}: the manifest lists no files.")
     return entries
+
+
+def _check_lookalike_labels(labels, where):
+    """Refuse two labels that print alike (Unicode forms, white space)."""
+    forms = {}
+    for label in dict.fromkeys(labels):
+        key = unicodedata.normalize("NFC", label).strip()
+        if key in forms and forms[key] != label:
+            raise ValueError(
+                f"{where}: the labels {forms[key]!r} and {label!r} print alike "
+                "(another Unicode form of one word, or white space around it) "
+                "but would be two classes; rename the folders or labels so "
+                "that each class is written one way."
+            )
+        forms.setdefault(key, label)
 
 
 def _walk(root):
@@ -1005,6 +1040,7 @@ def read_trials(
         filenames.append(str(file))
         times.append(stamps)
 
+    _check_lookalike_labels(target, root if manifest is None else manifest)
     target = np.asarray(target, dtype=str)
     sampling_rate = None
     if time_column is not None:
