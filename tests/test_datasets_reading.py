@@ -353,3 +353,26 @@ def test_labels_that_print_alike_are_refused(tmp_path, first, second):
     )
     with pytest.raises(ValueError, match=r"m.csv: the labels .* print alike"):
         read_trials(tmp_path, label_from="manifest", manifest=tmp_path / "m.csv")
+
+
+# -- point 6: huge values do not overflow the recogniser's spreads --------------
+
+
+@pytest.mark.parametrize("scale", [1e154, 1e200, 1e300])
+def test_recognizer_features_are_scale_free_at_huge_magnitudes(scale):
+    """Values of 1e154 and more: the quantile views are not zeroed."""
+    from skcopula import CopulaRecognizer
+
+    rng = np.random.default_rng(0)
+    X = rng.normal(size=(12, 40, 3))
+    X[1::2, :, 0] += np.linspace(0, 3, 40)
+    y = [0, 1] * 6
+    small = CopulaRecognizer(n_points=16).fit(X, y)
+    huge = CopulaRecognizer(n_points=16).fit(X * scale, y)
+    assert np.isfinite(huge.pipeline_[:-1].transform(X * scale)).all()
+    np.testing.assert_allclose(
+        huge.pipeline_[:-1].transform(X * scale),
+        small.pipeline_[:-1].transform(X),
+        atol=1e-9,
+    )
+    assert (huge.predict(X * scale) == small.predict(X)).all()

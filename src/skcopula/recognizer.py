@@ -486,7 +486,12 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         for cols in self._groups:
             for row in cols:
                 block = F[:, row]
-                spread = np.sqrt(np.mean((block - block.mean(axis=0)) ** 2))
+                with np.errstate(over="ignore"):
+                    spread = np.sqrt(np.mean((block - block.mean(axis=0)) ** 2))
+                if not np.isfinite(spread):  # squares of 1e154 and more overflow
+                    peak = np.max(np.abs(block))
+                    unit = block / peak
+                    spread = peak * np.sqrt(np.mean((unit - unit.mean(axis=0)) ** 2))
                 self.scale_[row] = spread if spread > 0 else 1.0
         F /= self.scale_  # in place: the table is the largest array of fit
         return F
