@@ -35,6 +35,7 @@ N. Blomqvist, "On a measure of dependence between two random variables",
 
 import numpy as np
 
+from ._memory import check_fits_in_memory
 from ._sequences import check_motions, motion_slices
 
 __all__ = [
@@ -83,6 +84,12 @@ def _by_length(motions):
 
 def _run_kernel(motions, kernel):
     """Run ``kernel`` (3-D batch -> (n, a, b)) over validated motions."""
+    m = motions.shape[2] if isinstance(motions, np.ndarray) else motions[0].shape[1]
+    check_fits_in_memory(
+        8 * len(motions) * m * m,
+        f"the {m} x {m} dependence matrices of {len(motions)} motions",
+        "Use fewer channels (or fewer motions at a time).",
+    )
     batches = _by_length(motions)
     first = kernel(batches[0][1])
     if len(batches) == 1:

@@ -58,6 +58,7 @@ from sklearn.preprocessing import LabelEncoder
 from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
+from ._memory import check_fits_in_memory
 from ._persistence import VersionedPickleMixin
 from ._sequences import (
     channel_names,
@@ -477,6 +478,13 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         self.dependence_.fit(first)
         self.lagged_ = DependenceFeatures(lags=LAGS).fit(first)
         self._layout(m)
+        # the feature table, and about 100 bytes of name a feature: refuse early
+        check_fits_in_memory(
+            self.n_features_out_ * (8 * len(motions) + 100),
+            f"the {self.n_features_out_} features of {len(motions)} motions of "
+            f"{m} channels",
+            "Use fewer channels.",
+        )
         self.feature_names_out_ = self._names(channel_names(self, m))
         F = self._unscaled(motions)
         # One spread per channel and view for the quantile columns (so that a

@@ -20,6 +20,8 @@ from pathlib import Path
 import numpy as np
 from sklearn.utils import Bunch
 
+from .._memory import available_memory as _available_memory
+from .._memory import check_fits_in_memory
 from ..exceptions import UnreadFilesWarning
 
 __all__ = ["read_trials", "read_ts"]
@@ -184,32 +186,14 @@ def _line_count_bound(path):
     return max(lf, cr) + 1
 
 
-def _available_memory():
-    """Bytes of memory available (MemAvailable), or None where unknown."""
-    try:
-        with open("/proc/meminfo") as f:
-            for line in f:
-                if line.startswith("MemAvailable:"):
-                    return int(line.split()[1]) * 1024
-    except (OSError, ValueError, IndexError):
-        pass
-    try:
-        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-    except (ValueError, OSError, AttributeError):
-        return None
-
-
 def _check_fits_in_memory(path, n_rows, n_columns, what):
     """Refuse a trial whose float array would not fit in the memory left."""
-    need = 8 * n_rows * n_columns
-    available = _available_memory()
-    if available is not None and need > available:
-        raise ValueError(
-            f"{path}: {what} of up to {n_rows} rows x {n_columns} columns need "
-            f"about {need / 2**30:.1f} GiB as float64, more than the "
-            f"{available / 2**30:.1f} GiB of memory available. Read fewer "
-            "columns (usecols), or split the file into shorter trials."
-        )
+    check_fits_in_memory(
+        8 * n_rows * n_columns,
+        f"{path}: {what} of up to {n_rows} rows x {n_columns} columns as float64",
+        "Read fewer columns (usecols), or split the file into shorter trials.",
+        available=_available_memory(),
+    )
 
 
 def _bad_cell(path, n, cells, cols):
