@@ -50,6 +50,17 @@ at 50k motions)::
     python benchmarks/bench_scale.py --quick   # 1k and 10k motions only
     python benchmarks/bench_scale.py --sizes 1000 --channels --models copula
 
+The reading row (``--reading-sizes``, in MB; default 1, 50 and 500):
+:func:`~skcopula.datasets.read_trials` and
+:func:`~skcopula.datasets.read_recordings` on one CSV file of that size (a
+header and 21 channels of 6-decimal numbers, written to a temporary folder
+and deleted after), each in a fresh process: wall seconds, MB/s, and the
+peak resident memory above the process's own before the call
+(``ru_maxrss`` less ``VmRSS`` after the imports) as a multiple of the file
+size. Target: at most 3x. ``--only-reading`` runs this row alone::
+
+    python benchmarks/bench_scale.py --only-reading --reading-sizes 1 50
+
 Adding a model is one entry of ``BUILDERS``: a name, a function returning a
 fresh estimator (or raising ImportError when it does not exist yet), and the
 largest number of motions to run it on.
@@ -375,6 +386,79 @@ def run(sizes, channel_sizes, learned_check, opts):
     _sweep(estimators, [(1000, 300, m) for m in channel_sizes], 2, by_channels, opts)
 
 
+_READ_CHILD = """
+import json, resource, sys, time
+from pathlib import Path
+from skcopula.datasets import read_recordings, read_trials
+def rss():
+    for line in open("/proc/self/status"):
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) * 1024
+reader, root = sys.argv[1], Path(sys.argv[2])
+before = rss()
+start = time.perf_counter()
+if reader == "read_trials":
+    data = read_trials(root).data
+else:
+    data = read_recordings(root / "a").data
+seconds = time.perf_counter() - start
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+print(json.dumps({"seconds": seconds, "extra": peak - before, "shape": data[0].shape}))
+"""
+
+
+def _write_csv(path, n_bytes, n_channels=21, seed=0):
+    """A CSV of about ``n_bytes``: a header, then a 1 MB block of rows repeated."""
+    rng = np.random.default_rng(seed)
+    rows = rng.normal(size=(2000, n_channels))
+    block = "\n".join(",".join(f"{v:.6f}" for v in row) for row in rows) + "\n"
+    block = block * max(1, round(2**20 / len(block)))
+    with open(path, "w") as f:
+        f.write(",".join(f"ch{j}" for j in range(n_channels)) + "\n")
+        written = 0
+        while written + len(block) <= max(n_bytes, len(block)):
+            f.write(block)
+            written += len(block)
+    return path.stat().st_size
+
+
+def reading_row(sizes_mb):
+    """Print the reading table: seconds, MB/s and peak memory per file size."""
+    import json
+    import subprocess
+    import sys
+    import tempfile
+    from pathlib import Path
+
+    print(
+        "\n| reader | file MB | seconds | MB/s | peak extra MB | peak / file |\n"
+        "|---|---:|---:|---:|---:|---:|",
+        flush=True,
+    )
+    for mb in sizes_mb:
+        with tempfile.TemporaryDirectory() as tmp:
+            root = Path(tmp)
+            (root / "a").mkdir()
+            size = _write_csv(root / "a" / "0.csv", int(mb * 2**20))
+            for reader in ("read_trials", "read_recordings"):
+                proc = subprocess.run(
+                    [sys.executable, "-c", _READ_CHILD, reader, str(root)],
+                    capture_output=True,
+                    text=True,
+                )
+                if proc.returncode:
+                    print(f"| {reader} | {size / 2**20:.0f} | failed: "
+                          f"{proc.stderr.strip().splitlines()[-1]} | | | |")  # fmt: skip
+                    continue
+                got = json.loads(proc.stdout)
+                print(
+                    f"| {reader} | {size / 2**20:.1f} | {got['seconds']:.2f} | "
+                    f"{size / 2**20 / got['seconds']:.1f} | "
+                    f"{got['extra'] / 2**20:.0f} | {got['extra'] / size:.2f} |",
+                    flush=True,
+                )
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--quick", action="store_true", help="1k and 10k motions")
@@ -433,7 +517,20 @@ def main():
         default=None,
         help="motions of the learned-vs-plain fit check (default 16000; 0 skips)",
     )
+    parser.add_argument(
+        "--reading-sizes",
+        type=float,
+        nargs="*",
+        default=[1, 50, 500],
+        help="CSV sizes in MB of the reading row (none: skip it)",
+    )
+    parser.add_argument(
+        "--only-reading", action="store_true", help="run the reading row alone"
+    )
     args = parser.parse_args()
+    if args.only_reading:
+        reading_row(args.reading_sizes)
+        return
     sizes = args.sizes or ([1000, 10_000] if args.quick else [1000, 10_000, 50_000])
     channels = args.channels if args.channels is not None else [100, 300]
     if args.quick and args.channels is None:
@@ -453,6 +550,8 @@ def main():
         print(f"BLAS limited to {args.blas_threads} thread(s)\n")
         with threadpool_limits(limits=args.blas_threads, user_api="blas"):
             run(sizes, channels, check, args)
+    if args.reading_sizes:
+        reading_row(args.reading_sizes)
 
 
 if __name__ == "__main__":

@@ -39,7 +39,7 @@ LAYOUTS = ("class", "subject/class", "class/subject_")
 # take ``1_000``, non-ASCII digits (``٤``, ``４``) and odd white space.
 _ODD_CHARACTERS = re.compile(r"[^\x20-\x7e\t]|_")
 #: Rows parsed at a time; the trial is filled chunk by chunk into one array.
-_CHUNK_ROWS = 4096
+_CHUNK_ROWS = 1024
 _BLANKS = re.compile(r"[ \t]+")
 #: Bytes read to tell a text file from a binary one.
 _PREFIX_BYTES = 8192
