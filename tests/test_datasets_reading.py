@@ -406,3 +406,14 @@ def test_ten_thousand_channels_refused_before_allocating(tmp_path, monkeypatch):
     finally:
         tracemalloc.stop()
     assert peak < 2**28  # refused before the gigabytes were allocated
+
+
+def test_read_recordings_without_names_never_reorders_to_the_first_file(tmp_path):
+    """By position: a file whose header differs from the first's is refused."""
+    from skcopula.datasets import read_recordings
+
+    _tree(tmp_path, {"1.csv": "x,y\n1,2\n3,4\n", "2.csv": "y,x\n2,1\n4,3\n"})
+    with pytest.raises(ValueError, match=r"2.csv: the header \['y', 'x'\] differs"):
+        read_recordings(tmp_path)
+    rec = read_recordings(tmp_path / "2.csv")
+    assert rec.channel_names == ["y", "x"] and rec.data[0][0].tolist() == [2, 1]

@@ -261,10 +261,9 @@ def read_recordings(
         model was trained with (its ``feature_names_in_``). Every file is
         matched to them by name (its columns re-ordered); a file lacking one
         of them, having one more, or without a header raises a
-        ``ValueError`` naming the file and the channel. None: the first
-        file's header (if any) gives the names and every other file is
-        matched to it the same way; files without a header are read by
-        position.
+        ``ValueError`` naming the file and the channel. None (a model
+        without names): every file is read by position, and must have the
+        header of the first file (or none), in the same order.
     header : "infer", int or None, default="infer"
         As for :func:`load_dataset`; every option is, so that the options a
         model was trained with can be reused.
@@ -371,13 +370,17 @@ def read_recordings(
         reference = (channel_names, None, "the model")
     data, names = [], channel_names
     for file in files:
-        motion, columns, _, time_name = _read_table(
-            file, reference=reference, **reading
-        )
-        if reference is None:
+        motion, columns, _, _ = _read_table(file, reference=reference, **reading)
+        if channel_names is None:  # by position: never re-ordered to a file
+            if data and columns != names:
+                raise ValueError(
+                    f"{file}: the header {columns!r} differs from {files[0]}'s "
+                    f"{names!r}; without channel_names (a model's), files are "
+                    "read by position and must have the same header, in the "
+                    "same order. Pass channel_names to match them by name."
+                )
             names = columns
-            reference = (columns, time_name, file)
-        elif data and motion.shape[1] != data[0].shape[1]:
+        if data and motion.shape[1] != data[0].shape[1]:
             raise ValueError(
                 f"{file}: {motion.shape[1]} channels, but {files[0]} has "
                 f"{data[0].shape[1]}; every recording must have the same channels."
