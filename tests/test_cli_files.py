@@ -196,7 +196,10 @@ def test_cli_predict_out_never_the_model_nor_an_input(trained, tmp_path, capsys)
     before = copy.read_bytes()
     for name, x in recordings.items():
         _write(tmp_path / "in" / name, x, CHANNELS)
-    argv = ["predict", "--model", str(copy), str(tmp_path / "in"), "--force"]
+    argv = ["predict", "--model", str(copy), str(tmp_path / "in")]
+    err = _usage_error(capsys, [*argv, "--out", str(copy)])
+    assert "is the model file" in err and copy.read_bytes() == before
+    argv.append("--force")
     err = _usage_error(capsys, [*argv, "--out", str(copy)])
     assert "is the model file" in err and copy.read_bytes() == before
     one = tmp_path / "in" / "3.csv"
@@ -213,24 +216,21 @@ def test_cli_predict_out_never_the_model_nor_an_input(trained, tmp_path, capsys)
 def test_cli_predict_out_folder_checked_before_work(trained, tmp_path, capsys, no_work):
     tmp, model, _ = trained
     argv = ["predict", "--model", str(model), str(tmp / "new"), "--out"]
-    err = _usage_error(capsys, [*argv, str(tmp_path / "nope" / "x.csv")])
-    assert "does not exist" in err
     err = _usage_error(capsys, [*argv, str(tmp_path / "x\ud800.csv")])
     assert "cannot be encoded" in err
+    err = _usage_error(capsys, [*argv, str(tmp_path / "nope" / "x.csv")])
+    assert "does not exist" in err
 
 
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs Linux's /proc")
 def test_cli_predict_out_unwritable_folder_checked_before_work(
-    trained, tmp_path, capsys, monkeypatch, no_work
+    trained, capsys, no_work
 ):
+    """/proc takes no new file, even from root: refused before any work."""
     tmp, model, _ = trained
-
-    def read_only(folder, name):
-        raise PermissionError(13, "Permission denied", str(folder))
-
-    monkeypatch.setattr(cli, "temporary_path", read_only)
     argv = ["predict", "--model", str(model), str(tmp / "new"), "--out"]
-    err = _usage_error(capsys, [*argv, str(tmp_path / "x.csv")])
-    assert "cannot write to" in err
+    err = _usage_error(capsys, [*argv, "/proc/skcopula-labels.csv"])
+    assert "cannot write to /proc" in err
 
 
 def test_cli_fit_model_folder_refused_up_front(tmp_path, capsys, no_work):
@@ -243,18 +243,28 @@ def test_cli_fit_model_folder_refused_up_front(tmp_path, capsys, no_work):
 # -- point 10: unique temporary files, cleaned up ------------------------------
 
 
-def test_overlapping_writes_use_distinct_temporary_files(tmp_path):
-    """A write started inside another one to the same file: both complete."""
+def _overlap(monkeypatch, nested):
+    """Run ``nested()`` when a write is about to rename its temporary file."""
+    rename = os.replace
+    calls = []
 
-    def inner(p):
-        Path(p).write_text("inner")
+    def replace(src, dst):
+        if not calls:
+            calls.append(src)
+            nested()
+        rename(src, dst)
 
-    def outer(p):
-        cli._write_all({"x.csv": inner}, tmp_path)
-        Path(p).write_text("outer")
+    monkeypatch.setattr(os, "replace", replace)
 
-    cli._write_all({"x.csv": outer}, tmp_path)
-    assert (tmp_path / "x.csv").read_text() == "outer"
+
+def test_overlapping_writes_use_distinct_temporary_files(tmp_path, monkeypatch):
+    """A second write of the same file between another's write and rename."""
+    _overlap(
+        monkeypatch,
+        lambda: cli._write_all({"x.csv": lambda p: Path(p).write_text("b")}, tmp_path),
+    )
+    cli._write_all({"x.csv": lambda p: Path(p).write_text("a")}, tmp_path)
+    assert (tmp_path / "x.csv").read_text() == "a"  # the last rename wins
     assert os.listdir(tmp_path) == ["x.csv"]
 
 
@@ -271,27 +281,15 @@ def test_failed_write_leaves_old_file_and_no_temporary(tmp_path):
     assert (tmp_path / "x.csv").read_text() == "old"
 
 
-def test_save_model_overlapping_saves(tmp_path):
+def test_save_model_overlapping_saves(tmp_path, monkeypatch):
     """Two saves of one path at once: a whole model, no leftover temporary."""
     from skcopula import persistence
 
     X = np.random.default_rng(0).normal(size=(4, 20, 3))
     model = CopulaRecognizer(n_points=10).fit(X, [0, 0, 1, 1])
     path = tmp_path / "m.skops"
-    dump = persistence._skops().dump
-    calls = []
-
-    def nested(obj, file):
-        if not calls:
-            calls.append(1)
-            persistence.save_model(model, path)
-        dump(obj, file)
-
-    persistence._skops().dump = nested
-    try:
-        persistence.save_model(model, path)
-    finally:
-        persistence._skops().dump = dump
+    _overlap(monkeypatch, lambda: persistence.save_model(model, path))
+    persistence.save_model(model, path)
     assert (load_model(path).predict(X) == model.predict(X)).all()
     assert os.listdir(tmp_path) == ["m.skops"]
 
