@@ -180,9 +180,11 @@ def test_utf16_file_gets_the_encoding_hint(tmp_path):
 
 def test_natural_sort_of_superscript_digits(tmp_path):
     """A file named '²' (str.isdigit but not int) is sorted, not a crash."""
-    _tree(tmp_path, {"a/\u00b2": ROWS, "a/2.csv": ROWS, "a/10.csv": ROWS})
+    _tree(
+        tmp_path, {"a/1\u00b2": ROWS, "a/\u00b2": ROWS, "a/2.csv": ROWS, "a/10": ROWS}
+    )
     b = read_trials(tmp_path)
-    assert [Path(f).name for f in b.filenames] == ["2.csv", "10.csv", "\u00b2"]
+    assert [Path(f).name for f in b.filenames] == ["1\u00b2", "2.csv", "10", "\u00b2"]
 
 
 # -- point 4: symbolic links ----------------------------------------------------
