@@ -180,7 +180,7 @@ def _line_count_bound(path):
     """
     lf = cr = 0
     with open(path, "rb") as f:
-        while chunk := f.read(1 << 22):
+        while chunk := f.read(1 << 20):
             lf += chunk.count(b"\n")
             cr += chunk.count(b"\r")
     return max(lf, cr) + 1
