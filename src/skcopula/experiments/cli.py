@@ -218,6 +218,8 @@ _COMMANDS = {
                         "(default: 0)")),
         ("--force", dict(action="store_true", help="replace an existing "
                          "--model file")),
+        ("--reject-rate", dict(type=float, help="open set: the share of known "
+                               "motions to reject (method's reject_rate)")),
         *_READING,
     ]),
     "predict": ("recognise recordings with a saved model", [
@@ -518,6 +520,10 @@ def _fit(args, parser):
     if n_points is None and args.method != DEFAULT_FIT_METHOD:
         n_points = FIT_N_POINTS
     model = make_method(args.method, n_points=n_points, random_state=args.seed)
+    if args.reject_rate is not None:
+        if "reject_rate" not in model.get_params():
+            parser.error(f"--reject-rate: {args.method} has no reject_rate parameter.")
+        model.set_params(reject_rate=args.reject_rate)
     X = bunch.data
     names = bunch.get("channel_names")
     if names is not None:  # the model keeps them: feature_names_in_
