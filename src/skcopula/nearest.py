@@ -17,10 +17,12 @@ from numbers import Real
 
 import numpy as np
 from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin, clone
-from sklearn.exceptions import DataConversionWarning
-from sklearn.preprocessing import LabelEncoder
 from sklearn.utils.extmath import softmax
-from sklearn.utils.multiclass import type_of_target
+from sklearn.utils.metadata_routing import (
+    MetadataRouter,
+    MethodMapping,
+    process_routing,
+)
 from sklearn.utils.validation import check_is_fitted, validate_data
 
 from ._compat import (
@@ -29,12 +31,14 @@ from ._compat import (
     _BaseComposition,
     _check_sample_weight,
     _fit_context,
+    _raise_for_params,
+    _routing_enabled,
     final_estimator,
     fit_kwargs,
     through_steps,
 )
 from ._persistence import VersionedPickleMixin
-from ._sequences import check_sequence_labels
+from ._sequences import check_sequence_labels, encode_sequence_labels
 from .distances import EIGEN_FLOOR, METRICS, _check_t, _weights
 from .exceptions import DegenerateModelWarning
 from .templates import class_templates, leave_one_out_distances, nearest_labels
@@ -124,35 +128,8 @@ class TemplateClassifierMixin(VersionedPickleMixin, ClassifierMixin, Transformer
 
 
 def _encode_labels(estimator, y, n):
-    """Set ``classes_``; return the encoded labels (two classes or more).
-
-    Before the shared label check, the phrases and the warning scikit-learn
-    gives for a missing ``y``, a column vector and labels of unknown type.
-    """
-    if y is None:
-        raise ValueError(
-            f"{type(estimator).__name__} requires y to be passed, but the target y "
-            "is None."
-        )
-    y = np.asarray(y)
-    if y.ndim == 2 and y.shape[1] == 1:
-        warnings.warn(
-            "A column-vector y was passed when a 1d array was expected; it is "
-            "flattened.",
-            DataConversionWarning,
-            stacklevel=3,
-        )
-        y = y.ravel()
-    type_of_target(y, input_name="y", raise_unknown=True)
-    y = check_sequence_labels(y, n)
-    encoder = LabelEncoder()
-    y_encoded = encoder.fit_transform(y)
-    estimator.classes_ = encoder.classes_
-    if len(estimator.classes_) < 2:
-        raise ValueError(
-            f"y holds one class only ({estimator.classes_[0]!r}); at least two "
-            "classes are needed to recognise anything."
-        )
+    """Set ``classes_``; return the encoded labels (two classes or more)."""
+    estimator.classes_, y_encoded = encode_sequence_labels(estimator, y, n)
     return y_encoded
 
 
@@ -164,7 +141,7 @@ def _class_weights(sample_weight, y_encoded, classes):
     totals = np.bincount(y_encoded, weights=weights, minlength=len(classes))
     if np.any(totals <= 0):
         raise ValueError(
-            f"sample_weight sums to zero for class(es) {list(classes[totals <= 0])}; "
+            f"sample_weight sums to zero for class(es) {classes[totals <= 0].tolist()}; "
             "every class needs a positive total weight to have a template."
         )
     return weights
@@ -177,7 +154,7 @@ def _encode_known(estimator, y, n):
     if unknown.any():
         raise ValueError(
             f"y holds labels that are not classes of the fitted estimator: "
-            f"{sorted(set(np.asarray(y)[unknown].tolist()))!r}."
+            f"{sorted(set(np.asarray(y)[unknown].tolist()), key=repr)!r}."
         )
     return np.searchsorted(estimator.classes_, y)
 
@@ -533,8 +510,38 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
         self._set_params("estimators", **params)
         return self
 
+    def get_metadata_routing(self):
+        """How ``fit`` routes metadata to the members.
+
+        Every member's ``fit`` gets the metadata it (or a step of it)
+        requests with ``set_fit_request``. See scikit-learn's metadata
+        routing guide.
+
+        Returns
+        -------
+        routing : sklearn.utils.metadata_routing.MetadataRouter
+        """
+        router = MetadataRouter(owner=self)
+        for name, est in self.estimators:
+            router.add(
+                **{name: est},
+                method_mapping=MethodMapping().add(caller="fit", callee="fit"),
+            )
+        return router
+
+    def _route_fit(self, sample_weight, fit_params):
+        """Every member's fit parameters, by name."""
+        names = [name for name, _ in self.estimators]
+        if _routing_enabled():
+            if sample_weight is not None:
+                fit_params = {"sample_weight": sample_weight, **fit_params}
+            routed = process_routing(self, "fit", **fit_params)
+            return {name: dict(routed[name].fit) for name in names}
+        _raise_for_params(fit_params, self, "fit")
+        return {name: fit_kwargs(est, sample_weight) for name, est in self.estimators}
+
     @_fit_context(prefer_skip_nested_validation=False)
-    def fit(self, X, y, sample_weight=None):
+    def fit(self, X, y, sample_weight=None, **fit_params):
         """Fit every member and the scale of its distances.
 
         Parameters
@@ -544,7 +551,12 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
         y : array-like of shape (n_motions,)
             Class labels.
         sample_weight : array-like of shape (n_motions,), default=None
-            Weights, passed to every member (to a Pipeline's last step).
+            Weights of the scales, and passed to every member (to a
+            Pipeline's last step); with metadata routing enabled, to the
+            members that requested them only.
+        **fit_params : dict
+            Other metadata, routed to the members that request it (only with
+            metadata routing enabled).
 
         Returns
         -------
@@ -567,17 +579,22 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
                 f"weights must be {len(names)} non-negative numbers (one per "
                 f"estimator); got {self.weights!r}."
             )
+        params = self._route_fit(sample_weight, fit_params)
         self.estimators_ = [
-            clone(est).fit(X, y, **fit_kwargs(est, sample_weight))
-            for _, est in self.estimators
+            clone(est).fit(X, y, **params[name]) for name, est in self.estimators
+        ]
+        # The members whose leave-one-out distances take the weights.
+        self._weighted = [
+            any(key.endswith("sample_weight") for key in params[name]) for name in names
         ]
         self.named_estimators_ = dict(zip(names, self.estimators_, strict=True))
         self.classes_ = self.estimators_[0].classes_
         for name, est in self.named_estimators_.items():
             if not np.array_equal(est.classes_, self.classes_):
                 raise ValueError(
-                    f"estimator {name!r} learned the classes {list(est.classes_)}, "
-                    f"the first one {list(self.classes_)}."
+                    f"estimator {name!r} learned the classes "
+                    f"{np.asarray(est.classes_).tolist()}, the first one "
+                    f"{np.asarray(self.classes_).tolist()}."
                 )
         distances = [est.transform(X) for est in self.estimators_]
         weights = (
@@ -593,6 +610,8 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
         for attr in ("n_features_in_", "feature_names_in_"):
             if hasattr(first, attr):
                 setattr(self, attr, getattr(first, attr))
+            elif attr in vars(self):  # not stale from a previous fit
+                delattr(self, attr)
         return self
 
     def _combine(self, parts):
@@ -625,10 +644,13 @@ class DistanceFusion(TemplateClassifierMixin, _BaseComposition):
         distances : ndarray of shape (n_motions,)
         """
         check_is_fitted(self)
+        weighted = getattr(self, "_weighted", [True] * len(self.estimators_))
         return self._combine(
             [
-                template_leave_one_out_distances(est, X, y, sample_weight)
-                for est in self.estimators_
+                template_leave_one_out_distances(
+                    est, X, y, sample_weight if weights else None
+                )
+                for est, weights in zip(self.estimators_, weighted, strict=True)
             ]
         )
 

@@ -59,7 +59,10 @@ def _version():
 
 
 def _is_estimator(model):
-    return all(hasattr(model, name) for name in ("fit", "predict", "get_params"))
+    # A classifier of motions predicts; a MotionSpotter finds events instead.
+    return all(hasattr(model, name) for name in ("fit", "get_params")) and any(
+        hasattr(model, name) for name in ("predict", "find_events")
+    )
 
 
 def _refused(found):
@@ -155,8 +158,8 @@ def save_model(model, path, *, reading_options=None):
 
     if not _is_estimator(model):
         raise TypeError(
-            f"save_model saves a fitted estimator (with fit, predict and "
-            f"get_params); got a {type(model).__name__}."
+            f"save_model saves a fitted estimator (with fit, get_params and "
+            f"predict or find_events); got a {type(model).__name__}."
         )
     options = {} if reading_options is None else dict(reading_options)
     for key, value in options.items():
@@ -272,7 +275,7 @@ def load_model(path, *, return_options=False):
     if not _is_estimator(model):
         raise ValueError(
             f"{path}: the model is a {type(model).__name__}, not an estimator "
-            "(with fit, predict and get_params)."
+            "(with fit, get_params and predict or find_events)."
         )
     if not isinstance(options, dict):
         raise ValueError(

@@ -232,6 +232,17 @@ _COMMANDS = {
                        "the model or a recording")),
         ("--force", dict(action="store_true", help="replace an existing --out")),
     ]),
+    "spot": ("find the motions of whole recordings with a saved MotionSpotter", [
+        ("paths", dict(nargs="+", type=Path, metavar="RECORDING", help="whole "
+                       "recordings, one file each (matched to the model's "
+                       "channels by name)")),
+        ("--model", dict(type=Path, required=True, help="a fitted MotionSpotter "
+                         "saved with skcopula.persistence.save_model")),
+        ("--out", dict(type=Path, help="events CSV to write (default: stdout); "
+                       "never the model or a recording")),
+        ("--force", dict(action="store_true", help="replace an existing --out")),
+        *_READING[1:],
+    ]),
 }  # fmt: skip
 
 
@@ -626,6 +637,50 @@ def _predict(args, parser):
     return 0
 
 
+def _spot(args, parser):
+    """Events of every recording: file, start, end (exclusive), label, score."""
+    import pandas as pd
+
+    from ..datasets import read_recordings
+    from ..persistence import load_model
+    from ..spotting import MotionSpotter
+
+    if args.out is not None:
+        _check_out(args, parser)
+    try:
+        model = load_model(args.model)
+    except (ValueError, OSError) as exc:
+        parser.error(str(exc))
+    if not isinstance(model, MotionSpotter):
+        parser.error(
+            f"--model {args.model} holds a {type(model).__name__}, not a "
+            "MotionSpotter (fit one in Python and save it with save_model)."
+        )
+    options = {
+        name: getattr(args, name) for name in READING_OPTIONS if name != "layout"
+    }
+    names = getattr(model, "feature_names_in_", None)
+    tables = []
+    for path in args.paths:
+        try:
+            # Matched to the model's channels by name where it has names.
+            rec = read_recordings([path], channel_names=names, **options)
+            recording = rec.data[0]
+            if names is not None:  # so that the spotter checks the names too
+                recording = pd.DataFrame(recording, columns=list(map(str, names)))
+            events = model.find_events(recording)
+        except (ValueError, OSError, TypeError) as exc:
+            parser.error(f"{path}: {exc}")
+        events.insert(0, "file", str(path))
+        tables.append(events[["file", "start", "end", "label", "score"]])
+    table = pd.concat(tables, ignore_index=True)
+    if args.out is None:
+        table.to_csv(sys.stdout, index=False)
+    else:
+        write_atomic(args.out, lambda p: table.to_csv(p, index=False))
+    return 0
+
+
 def main(argv=None):
     """Run the command line.
 
@@ -648,5 +703,10 @@ def main(argv=None):
     0
     """
     args = build_parser().parse_args(argv)
-    command = {"benchmark": _benchmark, "fit": _fit, "predict": _predict}
+    command = {
+        "benchmark": _benchmark,
+        "fit": _fit,
+        "predict": _predict,
+        "spot": _spot,
+    }
     return command[args.command](args, args.command_parser)
