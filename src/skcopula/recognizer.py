@@ -64,6 +64,7 @@ from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
 from ._compat import shown
+from ._memory import check_fits_in_memory
 from ._persistence import VersionedPickleMixin
 from ._sequences import (
     channel_names,
@@ -500,6 +501,13 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         self.dependence_.fit(first)
         self.lagged_ = DependenceFeatures(lags=LAGS).fit(first)
         self._layout(m)
+        # the feature table, and about 100 bytes of name a feature: refuse early
+        check_fits_in_memory(
+            self.n_features_out_ * (8 * len(motions) + 100),
+            f"the {self.n_features_out_} features of {len(motions)} motions of "
+            f"{m} channels",
+            "Use fewer channels.",
+        )
         self.feature_names_out_ = self._names(channel_names(self, m))
         F = self._unscaled(motions)
         # One spread per channel and view for the quantile columns (so that a
@@ -509,7 +517,12 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         for cols in self._groups:
             for row in cols:
                 block = F[:, row]
-                spread = np.sqrt(np.mean((block - block.mean(axis=0)) ** 2))
+                with np.errstate(over="ignore"):
+                    spread = np.sqrt(np.mean((block - block.mean(axis=0)) ** 2))
+                if not np.isfinite(spread):  # squares of 1e154 and more overflow
+                    peak = np.max(np.abs(block))
+                    unit = block / peak
+                    spread = peak * np.sqrt(np.mean((unit - unit.mean(axis=0)) ** 2))
                 self.scale_[row] = spread if spread > 0 else 1.0
         F /= self.scale_  # in place: the table is the largest array of fit
         return F
