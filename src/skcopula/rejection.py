@@ -65,7 +65,7 @@ class OpenSetMixin:
       *given* that the motion is of a known class: they ignore the
       rejection, and ``predict`` is their argmax wherever it rejects nothing.
     * ``unknown_score`` (higher is more unknown, above 1 rejected) exists
-      exactly when the model can reject (:func:`sklearn.utils.available_if`).
+      exactly when the model can reject (``sklearn.utils.metaestimators.available_if``).
 
     An estimator using it defines ``_can_reject()`` (from the fitted state
     when fitted, else from the parameters) and ``unknown_label_``.
