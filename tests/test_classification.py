@@ -3,12 +3,15 @@
 import numpy as np
 import pandas as pd
 import pytest
+from _phase_motions import dataset as _phase_dataset
+from _phase_motions import rho as _rho
 from scipy.spatial.distance import minkowski
 from scipy.stats import spearmanr
 from sklearn.model_selection import GridSearchCV, StratifiedKFold, cross_val_score
 from sklearn.pipeline import make_pipeline
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
+from skcopula.distances import tnorm_distances
 
 
 def _class_motion(rng, label, n_frames):
@@ -367,3 +370,17 @@ def test_classifier_blocks_change_no_distance(monkeypatch):
     whole = clf.transform(X)
     monkeypatch.setattr(classification, "_BLOCK_BYTES", 8 * 36 * 7)
     assert np.array_equal(clf.transform(X), whole)
+
+
+def test_classifier_leave_one_out_equals_brute_force():
+    """The paper's classifier's leave-one-out distances rebuild eq. 9 without the motion."""
+    X, y = _phase_dataset(n_per_class=4)
+    clf = CopulaTemplateClassifier(t=3.0).fit(X, y)
+    S = np.array([_rho(m) for m in X])
+    expected = [
+        tnorm_distances(S[i], S[(y == y[i]) & (np.arange(len(y)) != i)].mean(0), 3.0)[
+            0, 0
+        ]
+        for i in range(len(y))
+    ]
+    np.testing.assert_allclose(clf.leave_one_out_distances(X, y), expected)
