@@ -51,6 +51,7 @@ from skcopula import (
     NearestTemplate,
     OpenSetClassifier,
     TimeClusteringClassifier,
+    _layers,
 )
 
 _N_FRAMES = 12
@@ -385,24 +386,9 @@ def test_set_params_after_fit_changes_no_output(estimator, data):
     )
 
 
-#: The layers of docs/architecture.md: a module imports its own layer or lower.
-LAYERS = {
-    0: {"_version", "_compat", "exceptions", "_persistence", "_atomic", "_memory"},
-    1: {"_sequences", "convert"},
-    2: {"dependence", "marginals", "_segments", "distances", "templates", "metrics"},
-    3: {
-        "preprocessing",
-        "classification",
-        "matrices",
-        "nearest",
-        "rejection",
-        "features",
-        "recognizer",
-        "baselines",
-    },
-    4: {"streaming", "spotting", "model_selection", "persistence", "datasets"},
-    5: {"experiments", "__main__"},
-}
+#: The layers of docs/architecture.md (one table, skcopula._layers): a module
+#: imports its own layer or lower.
+LAYERS = {layer.number: set(layer.modules) for layer in _layers.LAYERS}
 
 
 def _layer(module):

@@ -796,3 +796,21 @@ def test_getting_started_own_recordings_run_as_written(tmp_path, monkeypatch, ca
     assert "subject/class 40 motions" in printed
     assert re.search(r"recognition rate [\d.]+% ± [\d.]+%", printed)
     assert (tmp_path / "grasps.skops").is_file()
+
+
+def test_architecture_layer_table_is_the_one_table():
+    """docs/architecture.md's layer table is skcopula._layers.LAYERS, row for row."""
+    from skcopula._layers import LAYERS
+
+    text = (DOCS / "architecture.md").read_text(encoding="utf-8")
+    rows = re.findall(r"^\| (\d+)\. (.+?) \| (.+?) \| (.+) \|$", text, re.MULTILINE)
+    documented = [
+        (
+            int(number),
+            name,
+            tuple(m.strip().strip("`") for m in modules.split(",")),
+            owns,
+        )
+        for number, name, modules, owns in rows
+    ]
+    assert documented == [tuple(layer) for layer in LAYERS]

@@ -1,0 +1,94 @@
+"""The layers of the package, in one place.
+
+A module imports modules of its own layer or of lower ones, never of a higher
+one. ``tests/test_common.py`` checks the import graph against this table and
+``tests/test_docs.py`` checks that the layer table of ``docs/architecture.md``
+is this table, row for row, so the two cannot drift apart.
+"""
+
+from typing import NamedTuple
+
+
+class Layer(NamedTuple):
+    """One layer: its number, its name, its top-level modules, what it owns."""
+
+    number: int
+    name: str
+    modules: tuple[str, ...]
+    owns: str
+
+
+LAYERS = (
+    Layer(
+        0,
+        "compat",
+        (
+            "_version",
+            "_layers",
+            "_compat",
+            "exceptions",
+            "_persistence",
+            "_atomic",
+            "_memory",
+        ),
+        "the version and this layer table; every scikit-learn private import, "
+        "`final_estimator` (unwraps pipelines and searches), `MotionInputMixin` "
+        "(the 3-D input tags); the warnings; version-stamped pickles; atomic "
+        "writes (a unique temporary file, then a rename); the memory available, "
+        "and a clear refusal of what cannot fit",
+    ),
+    Layer(
+        1,
+        "data contract",
+        ("_sequences", "convert"),
+        "the one validator of motions and labels (`check_motions`, "
+        "`validate_motions`, `check_sequence_labels` / `encode_sequence_labels`, "
+        "the one label check of every estimator); conversions to and from other "
+        "conventions",
+    ),
+    Layer(
+        2,
+        "plain maths",
+        ("dependence", "marginals", "_segments", "distances", "templates", "metrics"),
+        "the measures (eq. 5-8, Kendall, Gini, Blomqvist, lagged Spearman) and "
+        "the one constant-channel rule; marginal quantiles; segments, velocity "
+        "and time channels, the block machinery; the t-norm (eq. 10), eq. 11, "
+        "the SPD geometry and the one metric table; templates (eq. 9, Frechet), "
+        "closed-form leave-one-out distances, nearest-template labels; the event "
+        "metrics of whole recordings",
+    ),
+    Layer(
+        3,
+        "estimators",
+        (
+            "preprocessing",
+            "classification",
+            "matrices",
+            "nearest",
+            "rejection",
+            "features",
+            "recognizer",
+            "baselines",
+        ),
+        "`LowPassResampler`; `CopulaTemplateClassifier` (the paper only); "
+        "`CopulaMatrices`, `MarginalQuantiles`; `NearestTemplate`, "
+        "`DistanceFusion`; `OpenSetClassifier`; `DependenceFeatures`; "
+        "`CopulaRecognizer`; the paper's baselines",
+    ),
+    Layer(
+        4,
+        "glue",
+        ("streaming", "spotting", "model_selection", "persistence", "datasets"),
+        "live recognition over any classifier of motions (template estimators "
+        "from their distances); spotting the motions of whole recordings "
+        "(`MotionSpotter`); the paper's splitters and the recognition scores; "
+        "saving models; data sets and readers",
+    ),
+    Layer(
+        5,
+        "experiments",
+        ("experiments", "__main__"),
+        "the method registry, the benchmark runner, tables, figures and the "
+        "command line (`python -m skcopula`)",
+    ),
+)
