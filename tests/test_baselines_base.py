@@ -304,6 +304,7 @@ def test_captured_blocks_child_logger_records(caplog):
     assert logging.getLogger("hmmlearn.base").filters == []
 
 
+@pytest.mark.slow
 def test_baseline_degenerate_warning_reaches_parent_with_n_jobs():
     """A DegenerateModelWarning raised in a worker is re-emitted in fit."""
     X, y = make_class_motions(n_frames=(6, 8))

@@ -16,6 +16,7 @@ from skcopula.experiments.cli import main, parse_n_points
 TINY = ["benchmark", "--n-repeats", "3", "--n-splits", "3", "--n-jobs", "1"]
 
 
+@pytest.mark.slow
 def test_cli_benchmark_end_to_end(tmp_path, capsys):
     """A tiny run exits 0, prints the table and writes results and figures."""
     out = tmp_path / "out"
@@ -158,6 +159,7 @@ def test_cli_dask_missing_is_usage_error(monkeypatch, capsys):
     assert "skcopula[distributed]" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_cli_module_entry_point_usage_error():
     """``python -m skcopula`` exits 2 without a traceback on a bad method."""
     proc = subprocess.run(
@@ -305,6 +307,7 @@ def test_cli_out_unusable_fails_before_running(tmp_path, kind, capsys, monkeypat
     assert f"--out {out}" in err and "Traceback" not in err
 
 
+@pytest.mark.slow
 def test_cli_out_never_overwrites_earlier_run(tmp_path, capsys):
     """A second run into the same --out goes to a new sub-folder; --force writes in place."""
     out = tmp_path / "out"
@@ -321,6 +324,7 @@ def test_cli_out_never_overwrites_earlier_run(tmp_path, capsys):
     capsys.readouterr()
 
 
+@pytest.mark.slow
 def test_cli_out_interrupted_write_leaves_old_files(tmp_path, monkeypatch, capsys):
     """Ctrl-C while writing the figures leaves the earlier files whole, no temp files."""
     pytest.importorskip("matplotlib")
@@ -348,6 +352,7 @@ def test_cli_out_interrupted_write_leaves_old_files(tmp_path, monkeypatch, capsy
     capsys.readouterr()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("fmt", ["png", "pdf", "svg"])
 def test_cli_figures_format_and_dpi(tmp_path, fmt, capsys):
     """--format picks the figure format; PNGs are 200 dpi, 8.5 cm wide."""
@@ -415,6 +420,7 @@ def test_cli_benchmark_loso_on_subject_class_folder(tmp_path, capsys):
     assert "as subject/class (detected)" in captured.err
 
 
+@pytest.mark.slow
 def test_cli_fit_predict_round_trip_fresh_process(tmp_path):
     """fit then predict in fresh processes give the in-process model's labels."""
     from skcopula.datasets import load_dataset, read_recordings

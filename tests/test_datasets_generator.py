@@ -109,6 +109,7 @@ def _within_subject_rate(data, model):
     return np.mean(rates)
 
 
+@pytest.mark.slow
 def test_make_hand_motions_separable_not_trivial(grasps):
     """The copula classifier is far above chance but below 100 %, and is worse
     across subjects than within one."""

@@ -418,6 +418,7 @@ def _read_vmg30():
     return motions
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not DATA.is_dir(), reason="real VMG30 recordings not present")
 def test_dependence_matrix_on_vmg30_recordings():
     """Every measure on every real glove trial: finite, unit diagonal, bounded."""

@@ -429,6 +429,7 @@ def _table_cell(table, method, column):
     return row[index]
 
 
+@pytest.mark.slow
 def test_readme_example_matches_benchmark_table(capsys):
     """The README's and getting-started examples print the table's EC rate at k=15."""
     from skcopula.experiments import cli

@@ -124,6 +124,7 @@ def test_get_method_unknown_lists_methods():
         make_method("nope")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("method", ["EC", "GMM"])
 def test_run_benchmark_rates_equal_cross_val_score(small_data, method):
     """Per-fold rates equal scikit-learn's cross_val_score on the full pipeline."""
@@ -177,6 +178,7 @@ def test_run_benchmark_repeats_reshuffle(small_data):
     assert not np.array_equal(first, second)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     ("confusion_method", "expected"), [(None, "EC"), ("HMM", "HMM")]
 )
@@ -275,6 +277,7 @@ def test_markdown_table_one_row_per_method():
     assert lines[5].startswith("| TC | 15 | 25.0 ± 0.0 |")
 
 
+@pytest.mark.slow
 def test_plots_draw_one_line_per_method(small_data):
     """The rate and time figures draw one line per method; templates one panel each."""
     pytest.importorskip("matplotlib")
@@ -310,6 +313,7 @@ def test_plots_many_methods_distinct_styles_integer_ticks():
     assert ax.get_legend() is None  # the legend is the figure's, below the axes
 
 
+@pytest.mark.slow
 def test_run_benchmark_dask_backend_same_rates(small_data):
     """Folds run on a dask.distributed cluster give the default backend's rates."""
     pytest.importorskip("dask.distributed")
@@ -351,6 +355,7 @@ def test_run_benchmark_failed_cell_is_recorded(scratch_registry, small_data):
     assert "at least 6 frames" in res.info["failures"][0][2]
 
 
+@pytest.mark.slow
 def test_builtin_copula_variants_run(small_data):
     """The registered variants of the copula classifier run at k = 8 without failures."""
     X, y, _ = small_data

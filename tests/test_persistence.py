@@ -50,6 +50,7 @@ def test_load_model_copula_recognizer_with_trees(tmp_path):
     assert_array_equal(loaded.decision_function(X), model.decision_function(X))
 
 
+@pytest.mark.slow
 def test_load_model_fresh_process_predicts_as_saved(tmp_path, data):
     """A model saved here predicts the same labels when loaded in a new process."""
     X, y = data

@@ -426,6 +426,7 @@ def open_set_and_many():
     return model, many
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "method", ["predict", "decision_function", "predict_proba", "unknown_score"]
 )
@@ -450,6 +451,7 @@ def test_recognizer_predict_memory_within_input_size(
     assert peak < 0.5 * X.nbytes, (method, peak / X.nbytes)
 
 
+@pytest.mark.slow
 def test_recognizer_batches_change_no_decision(open_set_and_many, monkeypatch):
     """Decisions are bit-identical in one batch, many batches and one by one."""
     from skcopula import recognizer

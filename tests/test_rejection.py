@@ -264,6 +264,7 @@ def test_open_set_distances_without_leave_one_out_use_inner_cv():
     assert clf.score_offset_ == 0.0
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(
     not hasattr(CopulaTemplateClassifier, "leave_one_out_distances"),
     reason="the paper's classifier has no leave-one-out distances yet",
@@ -592,6 +593,7 @@ def test_open_set_location_rate_zero_rejects_nothing_and_ranks():
     )
 
 
+@pytest.mark.slow
 def test_open_set_location_rule_false_rejection_near_rate():
     """On fresh motions of the known classes about reject_rate are rejected."""
     X, y = _blobs([200, 200, 200], spread=2.0)
