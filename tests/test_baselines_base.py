@@ -332,6 +332,7 @@ def test_baseline_cross_val_score_after_resampler(estimator):
     assert scores.mean() >= 0.9
 
 
+@pytest.mark.slow
 def test_baselines_grid_search_in_parallel_at_paper_protocol():
     """GridSearchCV(n_jobs=2) searches n_points and model size at 1/10 training."""
     X, y = make_class_motions(n_per_class=10, n_frames=(40, 60))

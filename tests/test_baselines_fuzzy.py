@@ -167,6 +167,7 @@ def test_fuzzy_clustering_errors(func):
         func(np.zeros(5), 2)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("algorithm", [fuzzy_c_means, gustafson_kessel])
 def test_fuzzy_clustering_updates_in_blocks_bounded_memory(algorithm):
     """An update holds no temporary of all samples beyond X and the memberships."""

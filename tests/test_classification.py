@@ -305,6 +305,7 @@ def test_pipeline_cross_val_score():
     assert scores.shape == (5,) and scores.mean() >= 0.8
 
 
+@pytest.mark.slow
 def test_pipeline_grid_search_parallel():
     """GridSearchCV over n_points, alpha and t runs with two workers."""
     X, y = _dataset(n_per_class=6)

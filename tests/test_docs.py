@@ -191,6 +191,7 @@ def _code_blocks(page):
     return [textwrap.dedent(b) for b in blocks]
 
 
+@pytest.mark.slow
 def test_getting_started_example_runs(capsys):
     """The first example of the getting-started page runs and prints a rate."""
     example = _code_blocks("getting_started.rst")[0]
@@ -365,6 +366,7 @@ def test_offline_check_doctests():
     assert result.failed == 0
 
 
+@pytest.mark.slow
 def test_docs_math_builds_offline(tmp_path):
     """A page of equations, built with the site's theme and math settings,
     loads the bundled MathJax and nothing remote."""

@@ -37,6 +37,7 @@ def test_load_model_predicts_as_saved(tmp_path, data, method):
         assert_array_equal(loaded.decision_function(X), model.decision_function(X))
 
 
+@pytest.mark.slow
 def test_load_model_copula_recognizer_with_trees(tmp_path):
     """The recogniser with its trees expert loads and decides as saved."""
     from skcopula.recognizer import EXPERTS, CopulaRecognizer

@@ -593,7 +593,6 @@ def test_open_set_location_rate_zero_rejects_nothing_and_ranks():
     )
 
 
-@pytest.mark.slow
 def test_open_set_location_rule_false_rejection_near_rate():
     """On fresh motions of the known classes about reject_rate are rejected."""
     X, y = _blobs([200, 200, 200], spread=2.0)
