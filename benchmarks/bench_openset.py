@@ -12,7 +12,7 @@ rejected) and trains on one part in ``--folds`` of every known class. For
 every method it prints, as mean over the splits:
 
 - AUROC of unknown-vs-known for three unknown scores
-  (:func:`~skcopula.model_selection.unknown_score`): the method's own
+  (:func:`~skcopula.metrics.unknown_score`): the method's own
   (``kind="auto"``: the score :class:`~skcopula.rejection.OpenSetClassifier`
   thresholds, over its threshold; for ``CopulaRecognizer(reject_rate=...)``
   its ``unknown_distances``, decision plus shared-covariance Mahalanobis
@@ -55,15 +55,14 @@ from sklearn.pipeline import make_pipeline
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
 from skcopula._compat import final_estimator
-from skcopula.model_selection import (
-    HeldOutClassSplit,
-    InvertedStratifiedKFold,
+from skcopula.metrics import (
     known_rejection_rate,
     open_set_accuracy,
     unknown_auroc,
     unknown_rejection_rate,
     unknown_score,
 )
+from skcopula.model_selection import HeldOutClassSplit, InvertedStratifiedKFold
 from skcopula.rejection import OpenSetClassifier
 
 DATASETS = ["synthetic", *PANEL]
@@ -227,7 +226,7 @@ def known_rejection_tenth(factory, X, y):
     Every class is known (closed set): ``InvertedStratifiedKFold(10)``, one
     tenth of every class trains and the rest tests, with the parts in
     recording order and shuffled (seed 0); the mean over the 10 folds of
-    :func:`~skcopula.model_selection.known_rejection_rate`.
+    :func:`~skcopula.metrics.known_rejection_rate`.
     """
     out = {}
     for shuffle in (False, True):

@@ -7,7 +7,7 @@ Run: ``python benchmarks/bench_shrinkage.py [--sizes 100x1000,100x10000,...]
 covariance of its feature table's within-class residuals by the Ledoit-Wolf
 weight. :func:`sklearn.covariance.ledoit_wolf_shrinkage` forms ``p x p``
 products of the residuals (``n p^2`` operations); the project's
-``skcopula.rejection._ledoit_wolf_shrinkage`` takes the same two sums from
+``skcopula._covariance.ledoit_wolf_shrinkage`` takes the same two sums from
 the smaller of ``R^T R`` and ``R R^T`` (``n^2 p`` for ``n < p``). For every
 size ``n x p`` (motions x features; the recogniser has about 4,000 features
 at 24 channels and 50,000 at 100) it prints both process CPU times (best of
@@ -29,9 +29,8 @@ import numpy as np
 from _harness import PANEL, best_time, load, pin_threads
 from sklearn.covariance import ledoit_wolf_shrinkage
 
-from skcopula import rejection
+from skcopula import _covariance
 from skcopula.recognizer import CopulaRecognizer
-from skcopula.rejection import _ledoit_wolf_shrinkage
 
 pin_threads()
 
@@ -67,11 +66,12 @@ def fit_table(names, repeats):
         keep = np.arange(0, len(y), 4)  # one motion in four, every class
         X, y = [X[i] for i in keep], y[keep]
         closed = _fit_seconds(X, y, None, repeats)
-        rejection._ledoit_wolf_shrinkage = _sklearn_weight
+        gram_weight = _covariance.ledoit_wolf_shrinkage
+        _covariance.ledoit_wolf_shrinkage = _sklearn_weight
         try:
             slow = _fit_seconds(X, y, 0.05, repeats)
         finally:
-            rejection._ledoit_wolf_shrinkage = _ledoit_wolf_shrinkage
+            _covariance.ledoit_wolf_shrinkage = gram_weight
         fast = _fit_seconds(X, y, 0.05, repeats)
         print(
             f"{name:<13} {len(y):7d} {closed:9.3f} {slow:17.3f} {fast:14.3f} "
@@ -100,7 +100,7 @@ def main(argv=None):
             args.repeats,
         )
         fast, value = best_time(
-            lambda R=R: float(_ledoit_wolf_shrinkage(R)), args.repeats
+            lambda R=R: float(_covariance.ledoit_wolf_shrinkage(R)), args.repeats
         )
         diff = abs(value - expected) / max(abs(expected), 1e-300)
         print(

@@ -18,7 +18,7 @@ from sklearn.pipeline import make_pipeline
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
 from skcopula.datasets import make_hand_motions
-from skcopula.model_selection import recognition_rate
+from skcopula.metrics import recognition_rate
 
 data = make_hand_motions("grasp", n_subjects=4, n_repeats=3, random_state=0)
 pipe = make_pipeline(LowPassResampler(n_points=15), CopulaTemplateClassifier())

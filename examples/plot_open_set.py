@@ -23,13 +23,13 @@ from sklearn.metrics import roc_curve
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
 from skcopula.datasets import make_hand_motions
-from skcopula.model_selection import (
-    HeldOutClassSplit,
+from skcopula.metrics import (
     known_rejection_rate,
     unknown_auroc,
     unknown_rejection_rate,
     unknown_score,
 )
+from skcopula.model_selection import HeldOutClassSplit
 from skcopula.rejection import OpenSetClassifier
 
 X, y = make_hand_motions("grasp", n_subjects=1, random_state=0, return_X_y=True)
@@ -82,7 +82,7 @@ for a, (k, u) in zip(alphas, paper, strict=True):
 # :meth:`~skcopula.rejection.OpenSetClassifier.unknown_score` (distance over
 # the class threshold) above a level. Sweeping that level over the test
 # motions draws the whole trade-off, the ROC curve of unknown-vs-known,
-# whose area is :func:`~skcopula.model_selection.unknown_auroc`.
+# whose area is :func:`~skcopula.metrics.unknown_auroc`.
 
 scores, truth, aurocs = [], [], []
 for train, test in splits:

@@ -388,8 +388,16 @@ def test_set_params_after_fit_changes_no_output(estimator, data):
 #: The layers of docs/architecture.md: a module imports its own layer or lower.
 LAYERS = {
     0: {"_version", "_compat", "exceptions", "_persistence", "_atomic", "_memory"},
-    1: {"_sequences", "convert"},
-    2: {"dependence", "marginals", "_segments", "distances", "templates", "metrics"},
+    1: {"_sequences", "convert", "_scores"},
+    2: {
+        "dependence",
+        "marginals",
+        "_segments",
+        "distances",
+        "templates",
+        "_covariance",
+        "metrics",
+    },
     3: {
         "preprocessing",
         "classification",

@@ -26,7 +26,8 @@ from skcopula.experiments.registry import (
 )
 from skcopula.experiments.runner import default_methods, make_cv, run_benchmark
 from skcopula.experiments.tables import markdown_table, reference_k, summarize
-from skcopula.model_selection import InvertedStratifiedKFold, recognition_rate_scorer
+from skcopula.metrics import recognition_rate_scorer
+from skcopula.model_selection import InvertedStratifiedKFold
 
 
 @pytest.fixture(scope="module")

@@ -19,9 +19,7 @@ from sklearn.model_selection import (
 )
 from sklearn.pipeline import Pipeline
 
-from skcopula.model_selection import (
-    HeldOutClassSplit,
-    InvertedStratifiedKFold,
+from skcopula.metrics import (
     known_rejection_rate,
     known_rejection_rate_scorer,
     make_open_set_scorer,
@@ -41,6 +39,7 @@ from skcopula.model_selection import (
     unknown_rejection_rate_scorer,
     unknown_score,
 )
+from skcopula.model_selection import HeldOutClassSplit, InvertedStratifiedKFold
 from skcopula.rejection import OpenSetClassifier
 
 # --------------------------------------------------------------------------

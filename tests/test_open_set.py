@@ -30,11 +30,8 @@ from skcopula import (
     OpenSetClassifier,
     TimeClusteringClassifier,
 )
-from skcopula.model_selection import (
-    HeldOutClassSplit,
-    open_set_accuracy,
-    recognition_rate,
-)
+from skcopula.metrics import open_set_accuracy, recognition_rate
+from skcopula.model_selection import HeldOutClassSplit
 
 
 def _separable(n_per_class=8, n_classes=4, n_frames=60, n_channels=3, seed=0):
@@ -381,7 +378,7 @@ def test_unknown_auroc_of_a_closed_set_recognizer_falls_back():
     """Without reject_rate the scorer falls back to the decision (no raise)."""
     from sklearn.model_selection import cross_val_score
 
-    from skcopula.model_selection import unknown_auroc_scorer
+    from skcopula.metrics import unknown_auroc_scorer
 
     X, y = _separable()
     scores = cross_val_score(

@@ -617,7 +617,7 @@ def test_recognizer_dependence_view_equals_dependence_features(quantised, length
 @pytest.mark.parametrize("n_classes", [2, 4])
 def test_recognizer_open_set_one_pass_scores_equal_two_passes(n_classes):
     """The one-pass class and unknown scores equal decision_function's and unknown_distances'."""
-    from skcopula.rejection import _rejection_matrix, _score_matrix
+    from skcopula._scores import rejection_matrix, score_matrix
 
     rng = np.random.default_rng(0)
     X = [
@@ -629,5 +629,5 @@ def test_recognizer_open_set_one_pass_scores_equal_two_passes(n_classes):
     inner = model.open_set_.estimator_
     T = [rng.normal(size=(60, 4)).cumsum(0) for _ in range(12)]
     S, U = model.open_set_._scores(T)
-    np.testing.assert_array_equal(S, _score_matrix(inner, T, n_classes))
-    np.testing.assert_array_equal(U, _rejection_matrix(inner, T))
+    np.testing.assert_array_equal(S, score_matrix(inner, T, n_classes))
+    np.testing.assert_array_equal(U, rejection_matrix(inner, T))

@@ -11,7 +11,8 @@ from sklearn.utils._param_validation import InvalidParameterError
 from skcopula import CopulaTemplateClassifier, LowPassResampler
 from skcopula.datasets import make_hand_motions
 from skcopula.recognizer import CopulaRecognizer
-from skcopula.rejection import OpenSetClassifier, _SharedCovariance
+from skcopula._covariance import SharedCovariance
+from skcopula.rejection import OpenSetClassifier
 
 # --------------------------------------------------------------------------
 # Helpers
@@ -620,7 +621,7 @@ def test_shared_covariance_distances_match_ledoit_wolf(n_features):
     rng = np.random.default_rng(1)
     y = np.repeat([0, 1, 2], [8, 9, 10])
     Z = rng.normal(size=(27, n_features)) + 2.0 * y[:, None]
-    model = _SharedCovariance(Z, y)
+    model = SharedCovariance(Z, y)
     means = np.array([Z[y == k].mean(axis=0) for k in range(3)])
     lw = LedoitWolf(assume_centered=True).fit(Z - means[y])
     new = rng.normal(size=(6, n_features))
@@ -634,15 +635,15 @@ def test_shared_covariance_distances_match_ledoit_wolf(n_features):
 )
 def test_ledoit_wolf_shrinkage_matches_sklearn(n_rows, n_features):
     """The weight from the smaller Gram matrix is scikit-learn's (blocked or not)."""
-    from sklearn.covariance import ledoit_wolf_shrinkage
+    from sklearn import covariance
 
-    from skcopula.rejection import _ledoit_wolf_shrinkage
+    from skcopula._covariance import ledoit_wolf_shrinkage
 
     rng = np.random.default_rng(n_rows + n_features)
     R = rng.normal(size=(n_rows, n_features)) * rng.uniform(0.5, 3.0, n_features)
     R -= R.mean(axis=0)
-    expected = ledoit_wolf_shrinkage(R, assume_centered=True)
-    assert _ledoit_wolf_shrinkage(R) == pytest.approx(expected, rel=1e-10, abs=1e-14)
+    expected = covariance.ledoit_wolf_shrinkage(R, assume_centered=True)
+    assert ledoit_wolf_shrinkage(R) == pytest.approx(expected, rel=1e-10, abs=1e-14)
 
 
 @pytest.mark.parametrize("n_features", [40, 4])
@@ -651,7 +652,7 @@ def test_shared_covariance_held_out_match_refits(n_features):
     rng = np.random.default_rng(2)
     y = np.repeat([0, 1, 2], [6, 7, 1])
     Z = rng.normal(size=(14, n_features)) + 2.0 * y[:, None]
-    model = _SharedCovariance(Z, y)
+    model = SharedCovariance(Z, y)
     s = model.shrinkage_
     means = np.array([Z[y == k].mean(axis=0) for k in range(3)])
     R = Z - means[y]
@@ -669,7 +670,7 @@ def test_shared_covariance_held_out_match_refits(n_features):
 def test_shared_covariance_one_row_per_class_is_euclidean():
     """No residual: the squared Euclidean distances, no held-out distance."""
     Z = np.array([[0.0, 0.0], [3.0, 4.0]])
-    model = _SharedCovariance(Z, np.array([0, 1]))
+    model = SharedCovariance(Z, np.array([0, 1]))
     np.testing.assert_allclose(model.distances([[0.0, 0.0]]), [[0.0, 25.0]])
     assert np.isnan(model.held_out_).all()
 

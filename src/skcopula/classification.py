@@ -116,7 +116,7 @@ class CopulaTemplateClassifier(
     the plain accuracy), ``predict_proba`` and ``decision_function`` are
     given a known class (they ignore the thresholds) and ``unknown_score``
     exists. The paper's recognition rate, where every rejection is wrong, is
-    :func:`skcopula.model_selection.recognition_rate`. Every parameter is
+    :func:`skcopula.metrics.recognition_rate`. Every parameter is
     resolved in ``fit``: ``set_params`` after ``fit`` changes no output
     until the next ``fit`` (``n_jobs`` changes only the speed).
 

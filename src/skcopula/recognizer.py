@@ -64,6 +64,7 @@ from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
 from ._compat import shown
+from ._covariance import SharedCovariance, class_locations
 from ._memory import check_fits_in_memory
 from ._persistence import VersionedPickleMixin
 from ._sequences import (
@@ -1407,14 +1408,12 @@ class CopulaRecognizer(
 
     def _fit_unknown(self, F, y):
         """Fit the unknown score on the training features; held-out scores."""
-        from .rejection import _class_locations, _SharedCovariance
-
         vote = self.pipeline_[-1]
         y_index = np.searchsorted(self.classes_, y)
         n_classes = len(self.classes_)
         mean, weights = _view_weights(F, self.view_slices_)
         self._unknown_state = {"mean": mean, "weights": weights}
-        mahalanobis = _SharedCovariance(self._standardised(F), y_index)
+        mahalanobis = SharedCovariance(self._standardised(F), y_index)
         rows = np.arange(len(y_index))
         decision = -vote.loo_decision_[rows, y_index]
         decision = np.where(vote.held_out_, decision, np.nan)
@@ -1423,7 +1422,7 @@ class CopulaRecognizer(
             ("decision", decision),
             ("mahalanobis", mahalanobis.held_out_),
         ):
-            locations, spread, _ = _class_locations(held, y_index, n_classes)
+            locations, spread, _ = class_locations(held, y_index, n_classes)
             self._unknown_state[name] = (locations, spread)
             parts.append((held - locations[y_index]) / spread)
         self._unknown_state["model"] = mahalanobis.state()
@@ -1467,8 +1466,6 @@ class CopulaRecognizer(
         :meth:`_decision`, bit for bit (motion by motion). Open-set
         rejection needs the two together.
         """
-        from .rejection import _SharedCovariance
-
         check_is_fitted(self, "_unknown_state")
         state = self._unknown_state
         (dl, ds), (ml, ms) = state["decision"], state["mahalanobis"]
@@ -1479,7 +1476,7 @@ class CopulaRecognizer(
             # The decisions as _decision computes them (motion by motion);
             # the distances a batch at a time (matrix products).
             decision = vote.decision_function(F, per_motion=True)
-            distances = _SharedCovariance.distances_of(
+            distances = SharedCovariance.distances_of(
                 state["model"], self._standardised(F)
             )
             unknown = (-decision - dl) / ds + (distances - ml) / ms

@@ -3,7 +3,7 @@
 One evaluated cell is a method at ``k`` re-sampled points under one repeat
 of a protocol: scikit-learn's :func:`~sklearn.model_selection.cross_validate`
 of ``make_method(name, n_points=k, random_state=seed)`` on the raw motions,
-scored with :data:`~skcopula.model_selection.recognition_rate_scorer`. The
+scored with :data:`~skcopula.metrics.recognition_rate_scorer`. The
 rates are exactly those of ``cross_val_score``; ``fit_time`` and
 ``score_time`` are the modelling and recognition times of every fold
 (Fig. 9). ``n_jobs`` runs the folds of a cell in parallel with joblib, so
@@ -35,7 +35,8 @@ from sklearn.model_selection import LeaveOneGroupOut, cross_validate
 
 from .._compat import _safe_indexing
 from .._sequences import check_sequence_labels
-from ..model_selection import InvertedStratifiedKFold, recognition_rate_scorer
+from ..metrics import recognition_rate_scorer
+from ..model_selection import InvertedStratifiedKFold
 from .registry import available_methods, get_method, make_method
 
 __all__ = [

@@ -1,4 +1,4 @@
-"""Scores of spotted events against the true events of a recording.
+"""Event metrics of whole recordings: spotted events against the true events.
 
 Events are tables (DataFrames, or anything with ``start``, ``end`` and
 ``label`` columns) with one row per event: ``start`` and ``end`` are frame
