@@ -9,9 +9,9 @@ from sklearn.pipeline import Pipeline, make_pipeline
 from sklearn.utils._param_validation import InvalidParameterError
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
+from skcopula._covariance import SharedCovariance
 from skcopula.datasets import make_hand_motions
 from skcopula.recognizer import CopulaRecognizer
-from skcopula._covariance import SharedCovariance
 from skcopula.rejection import OpenSetClassifier
 
 # --------------------------------------------------------------------------
