@@ -1004,3 +1004,19 @@ def test_open_set_scorers_in_grid_search_pick_rejection():
     assert open_set_accuracy_scorer(search, X, y) == pytest.approx(
         open_set_accuracy_scorer(search.best_estimator_, X, y)
     )
+
+
+def test_model_selection_reexports_the_metrics_for_one_release():
+    """The deprecated names of model_selection are the objects of skcopula.metrics."""
+    import skcopula.metrics
+    import skcopula.model_selection
+
+    moved = set(skcopula.model_selection.__all__) - {
+        "HeldOutClassSplit",
+        "InvertedStratifiedKFold",
+    }
+    assert len(moved) == 18
+    for name in moved:
+        assert getattr(skcopula.model_selection, name) is getattr(
+            skcopula.metrics, name
+        )
