@@ -12,12 +12,13 @@ otherwise each write again:
   process) move less with the other jobs of a shared machine than the wall
   clock (``"wall"``, :func:`time.perf_counter`); every script says which it
   prints.
-* :data:`PANEL` and :func:`load`: the development panel
+* :data:`PANEL`, :func:`load` and :func:`default_split`: the development panel
   (``benchmarks/_peer_data.py``, read through the package's own readers).
 * :func:`registered`: a method of the package's registry, the one source of
   the paper's methods and of the recogniser.
-* :class:`AeonInput`, :func:`has_aeon` and :func:`minirocket_ridge`: the
-  peer from aeon (the ``peers`` extra), fed the same motions.
+* :class:`AeonInput`, :class:`AeonOnMotions`, :func:`has_aeon` and
+  :func:`minirocket_ridge`: the peers from aeon (the ``peers`` extra), fed
+  the same motions through one re-sampling rule.
 
 Scripts are run from the repository (``python benchmarks/NAME.py``), so this
 folder is on ``sys.path`` and ``import _harness`` finds this module.
@@ -25,10 +26,11 @@ folder is on ``sys.path`` and ``import _harness`` finds this module.
 
 import os
 import time
+import warnings
 
 import numpy as np
-from _peer_data import DATA, PANEL, UEA, load
-from sklearn.base import BaseEstimator, TransformerMixin
+from _peer_data import DATA, PANEL, UEA, default_split, load
+from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin
 from sklearn.linear_model import RidgeClassifierCV
 from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import StandardScaler
@@ -37,12 +39,16 @@ from threadpoolctl import threadpool_limits
 from skcopula.preprocessing import resample
 
 __all__ = [
+    "AEON_MIN_LENGTH",
+    "AEON_PEERS",
     "DATA",
     "PANEL",
     "UEA",
     "AeonInput",
+    "AeonOnMotions",
     "best_time",
     "best_times",
+    "default_split",
     "has_aeon",
     "load",
     "minirocket_ridge",
@@ -151,19 +157,84 @@ def has_aeon():
     return True
 
 
-class AeonInput(TransformerMixin, BaseEstimator):
-    """Motions linearly re-sampled to the median training length, channel-major.
+#: aeon's peers: name -> (module, class). MultiRocket-Hydra needs torch.
+AEON_PEERS = {
+    "minirocket": ("aeon.classification.convolution_based", "MiniRocketClassifier"),
+    "multirocket-hydra": (
+        "aeon.classification.convolution_based",
+        "MultiRocketHydraClassifier",
+    ),
+    "quant": ("aeon.classification.interval_based", "QUANTClassifier"),
+}
+#: Shortest length a peer takes (shorter motions are linearly re-sampled up
+#: to it): MiniRocket's dilations need 9 frames, MultiRocket's 9 first
+#: differences 10 (at 9 frames aeon 1.6 raises a broadcasting error).
+AEON_MIN_LENGTH = {"minirocket": 9, "multirocket-hydra": 10, "quant": 1}
 
-    The length is at least 9 frames, MiniRocket's shortest; aeon takes
-    ``(n_motions, n_channels, n_frames)`` arrays.
+
+class AeonInput(TransformerMixin, BaseEstimator):
+    """Motions linearly re-sampled to one length, channel-major.
+
+    ``length="median"`` is the median training length; an int is that
+    length. Either is raised to ``min_length`` (9 frames by default,
+    MiniRocket's shortest). aeon takes ``(n_motions, n_channels, n_frames)``
+    arrays.
     """
 
+    def __init__(self, length="median", min_length=9):
+        self.length = length
+        self.min_length = min_length
+
     def fit(self, X, y=None):
-        self.length_ = max(9, int(np.median([len(m) for m in X])))
+        length = self.length
+        if length == "median":
+            length = int(np.median([len(m) for m in X]))
+        self.length_ = max(self.min_length, int(length))
         return self
 
     def transform(self, X):
         return np.transpose(resample(X, self.length_, method="linear"), (0, 2, 1))
+
+
+class AeonOnMotions(ClassifierMixin, BaseEstimator):
+    """An aeon classifier of :data:`AEON_PEERS` on motions through :class:`AeonInput`.
+
+    ``length`` is :class:`AeonInput`'s, raised to the peer's shortest
+    (:data:`AEON_MIN_LENGTH`: PenDigits' 8-point motions are re-sampled up to
+    9 frames for MiniRocket, 10 for MultiRocket-Hydra). Every peer runs with
+    ``n_jobs=1`` (and torch, for MultiRocket-Hydra, on one thread).
+    """
+
+    def __init__(self, peer="minirocket", length="median", random_state=0):
+        self.peer = peer
+        self.length = length
+        self.random_state = random_state
+
+    def fit(self, X, y):
+        import importlib
+
+        module, name = AEON_PEERS[self.peer]
+        cls = getattr(importlib.import_module(module), name)
+        self.input_ = AeonInput(self.length, AEON_MIN_LENGTH[self.peer]).fit(X)
+        self.length_ = self.input_.length_
+        params = {"random_state": self.random_state}
+        if "n_jobs" in cls().get_params():
+            params["n_jobs"] = 1
+        self.model_ = cls(**params)
+        if self.peer == "multirocket-hydra":
+            import torch
+
+            torch.set_num_threads(1)  # Hydra's convolutions: one thread, too
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            self.model_.fit(self.input_.transform(X), np.asarray(y))
+        self.classes_ = self.model_.classes_
+        return self
+
+    def predict(self, X):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            return self.model_.predict(self.input_.transform(X))
 
 
 def minirocket_ridge():

@@ -83,33 +83,37 @@ process (input motions included).
 
 import argparse
 import json
-import os
 import subprocess
 import sys
-import time
 import warnings
+from functools import partial
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import _harness  # noqa: E402
 
 # One thread per process for every method (BLAS, OpenMP, numba), as n_jobs=1:
 # on a shared machine, threaded BLAS calls slow down by an order of magnitude.
-for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_var, "1")
-os.environ.setdefault("NUMBA_NUM_THREADS", "1")
+_harness.pin_threads()
 
 import numpy as np  # noqa: E402
-from sklearn.base import BaseEstimator, ClassifierMixin  # noqa: E402
+from _harness import (  # noqa: E402
+    PANEL,
+    UEA,
+    AeonOnMotions,
+    default_split,
+    load,
+    registered,
+    timed,
+)
 from sklearn.model_selection import LeaveOneGroupOut  # noqa: E402
 from sklearn.neighbors import KNeighborsClassifier  # noqa: E402
 from sklearn.pipeline import make_pipeline  # noqa: E402
 from sklearn.preprocessing import FunctionTransformer  # noqa: E402
 
-from skcopula import CopulaTemplateClassifier, LowPassResampler  # noqa: E402
 from skcopula.model_selection import InvertedStratifiedKFold  # noqa: E402
 from skcopula.preprocessing import resample  # noqa: E402
 from skcopula.recognizer import EXPERTS, VIEWS, CopulaRecognizer  # noqa: E402
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _peer_data import PANEL, UEA, default_split, load  # noqa: E402
 
 #: The baselines run at the paper's number of re-sampled points (fixed in
 #: advance, not chosen on the folds); with every frame they are far weaker.
@@ -118,13 +122,7 @@ BASELINE_N_POINTS = 15
 
 def _baseline(name):
     """A baseline of the method registry at ``BASELINE_N_POINTS`` points."""
-    from skcopula.experiments import registry
-
-    try:
-        return registry.make_method(name, n_points=BASELINE_N_POINTS, random_state=0)
-    except TypeError:  # a registry whose factories take no n_points
-        model = registry.make_method(name, random_state=0)
-        return model.set_params(lowpassresampler__n_points=BASELINE_N_POINTS)
+    return registered(name, n_points=BASELINE_N_POINTS)
 
 
 def _znormalised(X, n_points=64):
@@ -136,69 +134,6 @@ def _znormalised(X, n_points=64):
 
 def _nn_euclidean():
     return make_pipeline(FunctionTransformer(_znormalised), KNeighborsClassifier(1))
-
-
-#: aeon's peers: name -> (module, class). MultiRocket-Hydra needs torch.
-AEON_PEERS = {
-    "minirocket": ("aeon.classification.convolution_based", "MiniRocketClassifier"),
-    "multirocket-hydra": (
-        "aeon.classification.convolution_based",
-        "MultiRocketHydraClassifier",
-    ),
-    "quant": ("aeon.classification.interval_based", "QUANTClassifier"),
-}
-#: Shortest length a peer takes (shorter motions are linearly re-sampled up
-#: to it): MiniRocket's dilations need 9 frames, MultiRocket's 9 first
-#: differences 10 (at 9 frames aeon 1.6 raises a broadcasting error).
-AEON_MIN_LENGTH = {"minirocket": 9, "multirocket-hydra": 10, "quant": 1}
-
-
-class AeonOnMotions(ClassifierMixin, BaseEstimator):
-    """An aeon classifier on motions linearly re-sampled to one length.
-
-    ``length="median"`` is the median training length; an int is that
-    length. Either is raised to the peer's shortest (9 frames for
-    MiniRocket, 10 for MultiRocket-Hydra: PenDigits' 8-point motions are
-    re-sampled up to them).
-    aeon wants channel-major ``(n, m, T)`` arrays; every peer runs with
-    ``n_jobs=1``.
-    """
-
-    def __init__(self, peer="minirocket", length="median", random_state=0):
-        self.peer = peer
-        self.length = length
-        self.random_state = random_state
-
-    def _array(self, X):
-        return np.transpose(resample(X, self.length_, method="linear"), (0, 2, 1))
-
-    def fit(self, X, y):
-        import importlib
-
-        module, name = AEON_PEERS[self.peer]
-        cls = getattr(importlib.import_module(module), name)
-        length = self.length
-        if length == "median":
-            length = int(np.median([len(m) for m in X]))
-        self.length_ = max(AEON_MIN_LENGTH[self.peer], int(length))
-        params = {"random_state": self.random_state}
-        if "n_jobs" in cls().get_params():
-            params["n_jobs"] = 1
-        self.model_ = cls(**params)
-        if self.peer == "multirocket-hydra":
-            import torch
-
-            torch.set_num_threads(1)  # Hydra's convolutions: one thread, too
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", UserWarning)
-            self.model_.fit(self._array(X), np.asarray(y))
-        self.classes_ = self.model_.classes_
-        return self
-
-    def predict(self, X):
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", UserWarning)
-            return self.model_.predict(self._array(X))
 
 
 #: The aeon peers of the tables: label -> (peer, length).
@@ -231,7 +166,7 @@ def _peer(label):
 
 
 METHODS = {
-    "EC (paper)": lambda: make_pipeline(LowPassResampler(), CopulaTemplateClassifier()),
+    "EC (paper)": lambda: registered("EC"),
     "CopulaRecognizer": CopulaRecognizer,
     "CopulaRecognizer +trees": lambda: CopulaRecognizer(experts=EXPERTS),
     "TC @15": lambda: _baseline("TC"),
@@ -273,7 +208,7 @@ def _registry_method(spec):
     label = f"{name} @{'all' if n_points is None else n_points}"
 
     def factory():
-        return registry.make_method(name, n_points=n_points, random_state=0)
+        return registered(name, n_points=n_points)
 
     return label, factory
 
@@ -414,28 +349,29 @@ def evaluate(methods, X, y, splits, factories=None, cache=None, dataset=None):
             result = cache.get(dataset, key, method)
             if result is None:
                 model = factories[method]()
-                start, start_cpu = time.perf_counter(), time.process_time()
-                try:
-                    with warnings.catch_warnings():
-                        warnings.simplefilter("ignore")
-                        model.fit(X_train, y[train])
-                        pred = model.predict(X_test)
-                    rate = float(np.mean(np.asarray(pred) == y[test]))
-                except Exception as error:  # a peer that fails: say so, go on
-                    if method not in PEERS:
-                        raise
-                    print(f"{method} failed on {dataset} ({key}): {error!r}")
-                    rate = float("nan")
-                result = {
-                    "rate": rate,
-                    "wall": time.perf_counter() - start,
-                    "cpu": time.process_time() - start_cpu,
-                }
+                fitted = (model, method, X_train, y[train], X_test, y[test])
+                rate, wall_s, cpu_s = timed(partial(_rate, *fitted, dataset, key))
+                result = {"rate": rate, "wall": wall_s, "cpu": cpu_s}
                 cache.put(dataset, key, method, result)
             rates[method].append(result["rate"])
             wall[method] += result["wall"]
             cpu[method] += result["cpu"]
     return rates, wall, cpu
+
+
+def _rate(model, method, X_train, y_train, X_test, y_test, dataset, key):
+    """Recognition rate of ``model`` fitted and tested; nan for a failing peer."""
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            model.fit(X_train, y_train)
+            pred = model.predict(X_test)
+        return float(np.mean(np.asarray(pred) == y_test))
+    except Exception as error:  # a peer that fails: say so, go on
+        if method not in PEERS:
+            raise
+        print(f"{method} failed on {dataset} ({key}): {error!r}")
+        return float("nan")
 
 
 def _fmt_rate(values):
@@ -823,10 +759,7 @@ def _scale_child(n_motions):
     import resource
 
     X, y = _scale_data(n_motions)
-    start, cpu = time.perf_counter(), time.process_time()
-    CopulaRecognizer().fit(X, y)
-    seconds = time.perf_counter() - start
-    cpu = time.process_time() - cpu
+    _, seconds, cpu = timed(lambda: CopulaRecognizer().fit(X, y))
     peak_kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     print(
         json.dumps(
