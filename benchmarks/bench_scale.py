@@ -69,59 +69,44 @@ largest number of motions to run it on.
 import argparse
 import math
 import platform
-import time
 import tracemalloc
 from functools import partial
 
 import numpy as np
+from _harness import registered, timed
 from sklearn.base import clone
 
 
-def _copula():
-    from skcopula import CopulaTemplateClassifier
+def _registry_model(name):
+    """The estimator of the registry's method ``name``, on the raw motions.
 
-    return CopulaTemplateClassifier()
+    The registry's methods re-sample the motions first; the sweep measures
+    the classifier itself, so it takes the method's last step (a fresh
+    :class:`~skcopula.recognizer.CopulaRecognizer` is one step already).
+    """
+    model = registered(name)
+    return model.steps[-1][1] if hasattr(model, "steps") else model
+
+
+def _copula():
+    return _registry_model("EC")
 
 
 def _copula_learned():
     # Thresholds from the closed-form leave-one-out distances.
-    from skcopula import CopulaTemplateClassifier, OpenSetClassifier
+    from skcopula import OpenSetClassifier
 
-    return OpenSetClassifier(CopulaTemplateClassifier(), reject_rate=0.05)
-
-
-def _recognizer():
-    from skcopula.recognizer import CopulaRecognizer
-
-    return CopulaRecognizer()
-
-
-def _tc():
-    from skcopula.baselines import TimeClusteringClassifier
-
-    return TimeClusteringClassifier(random_state=0)
-
-
-def _gmm():
-    from skcopula.baselines import GMMSequenceClassifier
-
-    return GMMSequenceClassifier(random_state=0)
-
-
-def _hmm():
-    from skcopula.baselines import HMMSequenceClassifier
-
-    return HMMSequenceClassifier(random_state=0)
+    return OpenSetClassifier(_copula(), reject_rate=0.05)
 
 
 #: (name, builder, largest number of motions). One line per model.
 BUILDERS = [
     ("copula", _copula, None),
     ("copula learned-alpha", _copula_learned, None),
-    ("CopulaRecognizer", _recognizer, None),
-    ("TimeClustering", _tc, 10_000),
-    ("GMM", _gmm, 10_000),
-    ("HMM", _hmm, 10_000),
+    ("CopulaRecognizer", partial(_registry_model, "CopulaRecognizer"), None),
+    ("TimeClustering", partial(_registry_model, "TC"), 10_000),
+    ("GMM", partial(_registry_model, "GMM"), 10_000),
+    ("HMM", partial(_registry_model, "HMM"), 10_000),
 ]
 
 N_CLASSES = 10
@@ -146,13 +131,6 @@ def make_motions(n_motions, n_frames=300, n_channels=21, seed=0):
         part *= 0.3
         part += templates[y[start : start + block]]
     return X, y
-
-
-def _timed(func):
-    """Return ``func()``, its wall seconds and its CPU seconds (this process)."""
-    wall, cpu = time.perf_counter(), time.process_time()
-    out = func()
-    return out, time.perf_counter() - wall, time.process_time() - cpu
 
 
 def _traced(func):
@@ -193,9 +171,9 @@ def measure(estimator, X, y, trace_fit_seconds, repeat_seconds=20.0, repeats=3):
     fit_s = predict_s = fit_cpu = predict_cpu = math.inf
     runs = 0
     while True:
-        model, wall, cpu = _timed(lambda: clone(estimator).fit(X, y))
+        model, wall, cpu = timed(lambda: clone(estimator).fit(X, y))
         fit_s, fit_cpu = min(fit_s, wall), min(fit_cpu, cpu)
-        pred, wall, cpu = _timed(partial(model.predict, X))
+        pred, wall, cpu = timed(partial(model.predict, X))
         predict_s, predict_cpu = min(predict_s, wall), min(predict_cpu, cpu)
         runs += 1
         if runs >= repeats or fit_cpu + predict_cpu > repeat_seconds:
@@ -347,7 +325,7 @@ def _header():
 
 def _best_fit(builder, X, y, repeats):
     """Fastest of ``repeats`` fits: wall and CPU seconds."""
-    runs = [_timed(lambda: builder().fit(X, y))[1:] for _ in range(repeats)]
+    runs = [timed(lambda: builder().fit(X, y))[1:] for _ in range(repeats)]
     return min(w for w, _ in runs), min(c for _, c in runs)
 
 

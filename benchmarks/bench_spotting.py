@@ -51,7 +51,6 @@ in both (default 0.2, the spotter's).
 
 import argparse
 import sys
-import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -142,9 +141,7 @@ def run_set(name, X, y, seed, args, novel):
         CopulaRecognizer(reject_rate=args.reject_rate), stride=args.stride
     )
     spotter.fit(Xtr, ytr, idle=idle)
-    start = time.process_time()
-    found = spotter.find_events(stream.data)
-    seconds = time.process_time() - start
+    found, _, seconds = _harness.timed(lambda: spotter.find_events(stream.data))
     report = spotting_report(
         stream.events, found, len(stream.data), frame_rate=FRAME_RATE
     )
@@ -159,11 +156,10 @@ def run_set(name, X, y, seed, args, novel):
         # the width of the class names.
         y_peer = np.array(ytr.tolist() + [spotter.idle_label_] * len(idle))
         peer.fit(Xtr + idle, y_peer)
-        start = time.process_time()
-        found = sliding_window_events(
-            peer, stream.data, window, hop, {peer.unknown_label_, spotter.idle_label_}
+        silent = {peer.unknown_label_, spotter.idle_label_}
+        found, _, seconds = _harness.timed(
+            lambda: sliding_window_events(peer, stream.data, window, hop, silent)
         )
-        seconds = time.process_time() - start
         report = spotting_report(
             stream.events, found, len(stream.data), frame_rate=FRAME_RATE
         )
@@ -247,8 +243,7 @@ def speed(args):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    panel = dict.fromkeys([*_harness.PANEL, "pendigits"])  # the eight sets
-    parser.add_argument("--datasets", default=",".join(panel))
+    parser.add_argument("--datasets", default=",".join(_harness.PANEL))
     parser.add_argument("--repeats", type=int, default=1)
     parser.add_argument("--reject-rate", type=float, default=0.02)
     parser.add_argument("--max-test", type=int, default=300)
@@ -261,8 +256,6 @@ def main(argv=None):
     if args.speed:
         speed(args)
         return
-    if "pendigits" not in _harness.UEA:  # until _peer_data lists it
-        _harness.UEA["pendigits"] = "PenDigits"
     names = [n.strip() for n in args.datasets.split(",") if n.strip()]
     for novel in (False, True) if not args.no_novel else (False,):
         results = {}

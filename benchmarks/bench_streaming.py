@@ -15,9 +15,9 @@ upkeep alone (no decision), the floor of the per-frame cost.
 """
 
 import argparse
-import time
 
 import numpy as np
+from _harness import timed
 
 from skcopula import CopulaTemplateClassifier
 from skcopula.streaming import StreamingRecognizer
@@ -37,10 +37,12 @@ def _per_frame(live, stream):
     live.reset()
     live.update(stream[: live.window])  # fill the window first
     rest = stream[live.window :]
-    start = time.perf_counter()
-    for frame in rest:
-        live.update(frame)
-    return (time.perf_counter() - start) / len(rest)
+
+    def run():
+        for frame in rest:
+            live.update(frame)
+
+    return timed(run)[1] / len(rest)
 
 
 def main(argv=None):
