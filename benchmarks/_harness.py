@@ -90,7 +90,7 @@ def _clock(clock):
         ) from None
 
 
-def best_time(func, repeats=3, clock="cpu"):
+def best_time(func, repeats=3, clock="cpu", setup=None):
     """Least seconds of ``repeats`` calls of ``func()``, and the last result.
 
     Parameters
@@ -102,6 +102,9 @@ def best_time(func, repeats=3, clock="cpu"):
         other jobs of the machine.
     clock : {"cpu", "wall"}, default="cpu"
         Process CPU seconds or wall-clock seconds.
+    setup : callable, optional
+        Called without arguments before every call of ``func``, off the
+        clock (to reset the state that ``func`` changes).
 
     Returns
     -------
@@ -112,6 +115,8 @@ def best_time(func, repeats=3, clock="cpu"):
     now = _clock(clock)
     best, result = np.inf, None
     for _ in range(repeats):
+        if setup is not None:
+            setup()
         start = now()
         result = func()
         best = min(best, now() - start)

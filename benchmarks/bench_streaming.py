@@ -17,7 +17,7 @@ upkeep alone (no decision), the floor of the per-frame cost.
 import argparse
 
 import numpy as np
-from _harness import timed
+from _harness import best_time
 
 from skcopula import CopulaTemplateClassifier
 from skcopula.streaming import StreamingRecognizer
@@ -34,15 +34,18 @@ def _classifier(rng, n_classes, n_channels):
 
 
 def _per_frame(live, stream):
-    live.reset()
-    live.update(stream[: live.window])  # fill the window first
+    """Least wall seconds per frame of 3 runs over the stream after a full window."""
     rest = stream[live.window :]
+
+    def fill():
+        live.reset()
+        live.update(stream[: live.window])  # fill the window first
 
     def run():
         for frame in rest:
             live.update(frame)
 
-    return timed(run)[1] / len(rest)
+    return best_time(run, repeats=3, clock="wall", setup=fill)[0] / len(rest)
 
 
 def main(argv=None):
@@ -70,7 +73,7 @@ def main(argv=None):
         live = StreamingRecognizer(
             clf, window=args.window, hop=hop, incremental=incremental
         )
-        cost = min(_per_frame(live, stream) for _ in range(3))
+        cost = _per_frame(live, stream)
         rows.append((mode, cost))
     print(
         f"window={args.window} channels={args.channels} hop={args.hop} "
@@ -96,7 +99,7 @@ def _sweep(clf, stream, args, hops):
             live = StreamingRecognizer(
                 clf, window=args.window, hop=hop, incremental=incremental
             )
-            costs.append(min(_per_frame(live, stream) for _ in range(3)))
+            costs.append(_per_frame(live, stream))
         ratio = costs[0] / costs[1]
         if crossover is None and ratio > 1:
             crossover = hop
