@@ -40,22 +40,36 @@ LAYERS = (
     Layer(
         1,
         "data contract",
-        ("_sequences", "convert"),
+        ("_sequences", "convert", "_scores"),
         "the one validator of motions and labels (`check_motions`, "
         "`validate_motions`, `check_sequence_labels` / `encode_sequence_labels`, "
         "the one label check of every estimator); conversions to and from other "
-        "conventions",
+        "conventions; the scores of a fitted classifier to every class "
+        "(`score_matrix`, `rejection_matrix`), shared by the rejection and the "
+        "metrics",
     ),
     Layer(
         2,
         "plain maths",
-        ("dependence", "marginals", "_segments", "distances", "templates", "metrics"),
+        (
+            "dependence",
+            "marginals",
+            "_segments",
+            "distances",
+            "templates",
+            "_covariance",
+            "metrics",
+        ),
         "the measures (eq. 5-8, Kendall, Gini, Blomqvist, lagged Spearman) and "
         "the one constant-channel rule; marginal quantiles; segments, velocity "
         "and time channels, the block machinery; the t-norm (eq. 10), eq. 11, "
         "the SPD geometry and the one metric table; templates (eq. 9, Frechet), "
-        "closed-form leave-one-out distances, nearest-template labels; the event "
-        "metrics of whole recordings",
+        "closed-form leave-one-out distances, nearest-template labels; class "
+        "locations of held-out scores, the Ledoit-Wolf weight and one shrunk "
+        "covariance shared by the classes (`SharedCovariance`); the metrics "
+        "(`metrics._recognition`: recognition and open-set scores of motions and "
+        "their scorers; `metrics._events`: the event metrics of whole "
+        "recordings)",
     ),
     Layer(
         3,
@@ -81,8 +95,9 @@ LAYERS = (
         ("streaming", "spotting", "model_selection", "persistence", "datasets"),
         "live recognition over any classifier of motions (template estimators "
         "from their distances); spotting the motions of whole recordings "
-        "(`MotionSpotter`); the paper's splitters and the recognition scores; "
-        "saving models; data sets and readers",
+        "(`MotionSpotter`); the paper's splitters (the recognition scores "
+        "re-exported from `metrics` for one release); saving models; data sets "
+        "and readers",
     ),
     Layer(
         5,
