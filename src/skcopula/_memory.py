@@ -8,7 +8,13 @@ gigabytes of allocation (or the system's out-of-memory killer).
 
 import os
 
-__all__ = ["available_memory", "check_fits_in_memory"]
+__all__ = ["SMALL_REQUEST", "available_memory", "check_fits_in_memory"]
+
+#: Bytes below which :func:`check_fits_in_memory` asks the system nothing (when
+#: not given ``available``): reading ``/proc/meminfo`` costs about 35 us, a
+#: noticeable share of predicting one motion (about 0.5 ms), and an
+#: allocation this small is not where a clear refusal is needed.
+SMALL_REQUEST = 64 * 2**20
 
 
 def available_memory():
@@ -50,7 +56,8 @@ def check_fits_in_memory(n_bytes, what, advice, available=None):
     advice : str
         What to do instead.
     available : int, default=None
-        The memory available; None asks :func:`available_memory`.
+        The memory available; None asks :func:`available_memory`, except for
+        requests below :data:`SMALL_REQUEST`, which then always pass.
 
     Examples
     --------
@@ -62,6 +69,8 @@ def check_fits_in_memory(n_bytes, what, advice, available=None):
     ValueError: 100 floats need about 0.0 GiB (800 bytes), more than the 0.0 GiB of memory available. Use fewer.
     """
     if available is None:
+        if n_bytes < SMALL_REQUEST:
+            return
         available = available_memory()
     if available is not None and n_bytes > available:
         raise ValueError(
