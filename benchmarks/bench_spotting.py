@@ -50,6 +50,7 @@ in both (default 0.2, the spotter's).
 """
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
@@ -138,7 +139,9 @@ def run_set(name, X, y, seed, args, novel):
     median = float(np.median(lengths))
 
     spotter = MotionSpotter(
-        CopulaRecognizer(reject_rate=args.reject_rate), stride=args.stride
+        CopulaRecognizer(reject_rate=args.reject_rate),
+        stride=args.stride,
+        **args.spotter,
     )
     spotter.fit(Xtr, ytr, idle=idle)
     found, _, seconds = _harness.timed(lambda: spotter.find_events(stream.data))
@@ -252,6 +255,12 @@ def main(argv=None):
     parser.add_argument("--no-novel", action="store_true")
     parser.add_argument("--speed", action="store_true")
     parser.add_argument("--stride", type=float, default=0.2)
+    parser.add_argument(
+        "--spotter",
+        type=json.loads,
+        default={},
+        help='more MotionSpotter parameters, as JSON: \'{"activity_rate": null}\'',
+    )
     args = parser.parse_args(argv)
     if args.speed:
         speed(args)

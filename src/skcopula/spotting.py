@@ -229,6 +229,8 @@ class MotionSpotter(BaseEstimator):
         duration_tolerance=0.25,
         max_overlap=0.25,
         delay=None,
+        activity_rate=0.01,
+        activity_segments=6,
     ):
         self.classifier = classifier
         self.scales = scales
@@ -236,6 +238,8 @@ class MotionSpotter(BaseEstimator):
         self.duration_tolerance = duration_tolerance
         self.max_overlap = max_overlap
         self.delay = delay
+        self.activity_rate = activity_rate
+        self.activity_segments = activity_segments
 
     # ------------------------------------------------------------------
     # fit
@@ -275,6 +279,19 @@ class MotionSpotter(BaseEstimator):
             not isinstance(d, Integral) or isinstance(d, bool) or d < 0
         ):
             raise ValueError(f"delay must be None or an integer >= 0; got {d!r}.")
+        r = self.activity_rate
+        if r is not None and (
+            not isinstance(r, Real)
+            or isinstance(r, bool)
+            or not np.isfinite(r)
+            or not 0 <= r < 1
+        ):
+            raise ValueError(
+                f"activity_rate must be None or a fraction in [0, 1); got {r!r}."
+            )
+        k = self.activity_segments
+        if not isinstance(k, Integral) or isinstance(k, bool) or k < 1:
+            raise ValueError(f"activity_segments must be an integer >= 1; got {k!r}.")
         return q
 
     def fit(self, X, y, idle=None):
@@ -347,11 +364,67 @@ class MotionSpotter(BaseEstimator):
             for c in classes.tolist()
         }
         self.min_length_ = int(lengths.min())
+        self._fit_activity(motions, y, classes)
         self.delay_ = (
             int(np.median(lengths)) // 2 if self.delay is None else int(self.delay)
         )
         self.reset()
         return self
+
+    def _fit_activity(self, motions, y, classes):
+        """Channel scales and per-class thresholds of the activity gate."""
+        k = int(min(self.activity_segments, self.min_length_))
+        self.activity_segments_ = k
+        if self.activity_rate is None:
+            self.channel_scale_ = None
+            self.activity_threshold_ = None
+            return
+        frames = np.concatenate([np.asarray(m, dtype=np.float64) for m in motions])
+        scale = frames.std(axis=0)
+        self.channel_scale_ = np.where(scale > 0, scale, 1.0)
+        stats = np.array(
+            [
+                self._activity(np.asarray(m, dtype=np.float64)[np.newaxis])[0]
+                for m in motions
+            ]
+        )
+        # Each sorted part activity against the class's median, as a ratio
+        # pooled over all the classes (a class has too few motions for its own
+        # small quantiles); each of the k parts is held to the rate / k
+        # quantile of its pooled ratios, so that at most activity_rate of the
+        # training motions fail the gate.
+        medians = {c: np.median(stats[y == c], axis=0) for c in classes.tolist()}
+        typical = np.array([medians[c] for c in y.tolist()])
+        ratios = stats / np.where(typical > 0, typical, 1.0)
+        self.activity_ratio_ = np.quantile(ratios, self.activity_rate / k, axis=0)
+        self.activity_threshold_ = {
+            c: medians[c] * self.activity_ratio_ for c in classes.tolist()
+        }
+        self._activity_floor = np.min(list(self.activity_threshold_.values()), axis=0)
+
+    def _activity(self, W):
+        """Activity of windows ``W`` (n, L, m): of each part, least active first.
+
+        Each window is cut into ``activity_segments_`` consecutive parts of
+        (nearly) equal length; a part's activity is the mean over channels of
+        its range (largest minus smallest value) in units of the channel's
+        standard deviation over the training motions. Returns ``(n, k)``,
+        every row sorted increasing.
+        """
+        L = W.shape[1]
+        edges = np.linspace(0, L, self.activity_segments_ + 1).round().astype(np.intp)
+        parts = [
+            ((W[:, a:b].max(axis=1) - W[:, a:b].min(axis=1)) / self.channel_scale_).mean(
+                axis=1
+            )
+            for a, b in zip(edges[:-1], edges[1:], strict=True)
+        ]
+        return np.sort(np.stack(parts, axis=1), axis=1)
+
+    def _active(self, activity, label=None):
+        """Windows whose sorted part activities all reach the thresholds."""
+        t = self._activity_floor if label is None else self.activity_threshold_[label]
+        return (activity >= t).all(axis=-1)
 
     @staticmethod
     def _rejection_piece(classifier):
@@ -438,13 +511,26 @@ class MotionSpotter(BaseEstimator):
             if starts.size == 0:
                 continue
             view = sliding_window_view(buffer, L, axis=0)  # (n, m, L)
-            W = view[starts - offset].transpose(0, 2, 1)
-            index, score, accepted = self._score_windows(np.ascontiguousarray(W))
+            W = np.ascontiguousarray(view[starts - offset].transpose(0, 2, 1))
+            if self.activity_threshold_ is not None:
+                # The gate first: a window quieter than every class's
+                # threshold is not scored at all.
+                activity = self._activity(W)
+                keep = self._active(activity)
+                starts, W, activity = starts[keep], W[keep], activity[keep]
+                if starts.size == 0:
+                    continue
+            index, score, accepted = self._score_windows(W)
             labels = self._classifier_classes[index]
-            for s, lab, sc, ok in zip(
-                starts.tolist(), labels, score, accepted, strict=True
+            for j, (s, lab, sc, ok) in enumerate(
+                zip(starts.tolist(), labels, score, accepted, strict=True)
             ):
                 if not ok or (self.idle_label_ is not None and lab == self.idle_label_):
+                    continue
+                if (
+                    self.activity_threshold_ is not None
+                    and not self._active(activity[j], lab)
+                ):
                     continue
                 lo, hi = self.duration_range_[lab]
                 if lo <= L <= hi:
