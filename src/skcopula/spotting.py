@@ -373,7 +373,8 @@ class MotionSpotter(BaseEstimator):
 
     def _fit_activity(self, motions, y, classes):
         """Channel scales and per-class thresholds of the activity gate."""
-        k = int(min(self.activity_segments, self.min_length_))
+        # Parts of at least two frames (one frame has no range).
+        k = int(max(1, min(self.activity_segments, self.min_length_ // 2)))
         self.activity_segments_ = k
         if self.activity_rate is None:
             self.channel_scale_ = None
