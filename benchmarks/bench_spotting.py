@@ -93,6 +93,36 @@ def sliding_window_events(classifier, recording, window, hop, silent):
     return pd.DataFrame(rows, columns=["start", "end", "label", "score"])
 
 
+def drift_idle(stream, wander, jitter, seed):
+    """The stream with its idle stretches rebuilt by another model than make_stream's.
+
+    Every stretch between two motions (and before the first, after the last)
+    becomes a straight drift from the frame before it to the frame after it,
+    plus a Brownian bridge per channel whose midpoint has a standard
+    deviation of ``wander`` channel standard deviations, plus white jitter
+    of ``jitter`` of them: no held frames, no half-cosine. The motions are
+    unchanged (their frames are not touched).
+    """
+    rng = np.random.default_rng(seed)
+    data = np.asarray(stream.data, dtype=np.float64).copy()
+    on = np.zeros(len(data), bool)
+    for s, e in zip(stream.events["start"], stream.events["end"], strict=True):
+        on[s:e] = True
+    scale = data[on].std(axis=0)
+    edges = np.flatnonzero(np.diff(np.r_[0, (~on).astype(int), 0]))
+    for a, b in zip(edges[::2], edges[1::2], strict=True):
+        n = b - a
+        left = data[a - 1] if a > 0 else data[b]
+        right = data[b] if b < len(data) else left
+        t = (np.arange(1, n + 1) / (n + 1))[:, None]
+        walk = np.cumsum(rng.normal(size=(n + 1, data.shape[1])), axis=0)
+        bridge = walk[:-1] - t * walk[-1]
+        bridge *= wander * scale / (0.5 * np.sqrt(n + 1))
+        noise = jitter * scale * rng.normal(size=(n, data.shape[1]))
+        data[a:b] = left + (right - left) * t + bridge + noise
+    return type(stream)(**{**stream, "data": data})
+
+
 def _subsample(index, y, limit, rng):
     if len(index) <= limit:
         return index
@@ -122,6 +152,8 @@ def run_set(name, X, y, seed, args, novel):
         y_novel=y[test_novel] if novel else None,
         random_state=seed,
     )
+    if args.idle_model == "drift":
+        stream = drift_idle(stream, 0.05, 0.01, seed)
     lengths = np.array([len(m) for m in Xtr])
     train_stream = make_stream(Xtr, ytr, random_state=seed + 1000)
     idle = idle_windows(
@@ -129,6 +161,7 @@ def run_set(name, X, y, seed, args, novel):
         train_stream.events,
         np.quantile(lengths, [0.1, 0.5, 0.9]).round().astype(int),
         len(Xtr),
+        max_iou=args.idle_iou,
         random_state=seed,
     )
     reference = CopulaRecognizer().fit(Xtr, ytr)
@@ -255,11 +288,15 @@ def main(argv=None):
     parser.add_argument("--no-novel", action="store_true")
     parser.add_argument("--speed", action="store_true")
     parser.add_argument("--stride", type=float, default=0.2)
+    parser.add_argument("--idle-iou", type=float, default=0.25)
+    parser.add_argument(
+        "--idle-model", choices=("make_stream", "drift"), default="make_stream"
+    )
     parser.add_argument(
         "--spotter",
         type=json.loads,
         default={},
-        help='more MotionSpotter parameters, as JSON: \'{"activity_rate": null}\'',
+        help="more MotionSpotter parameters, as JSON: '{\"activity_rate\": null}'",
     )
     args = parser.parse_args(argv)
     if args.speed:

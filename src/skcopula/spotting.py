@@ -37,6 +37,7 @@ from numbers import Integral, Real
 import numpy as np
 import pandas as pd
 from numpy.lib.stride_tricks import sliding_window_view
+from scipy.special import ndtri
 from sklearn.base import BaseEstimator, clone
 from sklearn.utils import check_random_state
 from sklearn.utils.validation import check_is_fitted
@@ -376,6 +377,7 @@ class MotionSpotter(BaseEstimator):
         # Parts of at least two frames (one frame has no range).
         k = int(max(1, min(self.activity_segments, self.min_length_ // 2)))
         self.activity_segments_ = k
+        self._gated_parts = -(-k // 2)
         if self.activity_rate is None:
             self.channel_scale_ = None
             self.activity_threshold_ = None
@@ -391,13 +393,23 @@ class MotionSpotter(BaseEstimator):
         )
         # Each sorted part activity against the class's median, as a ratio
         # pooled over all the classes (a class has too few motions for its own
-        # small quantiles); each of the k parts is held to the rate / k
-        # quantile of its pooled ratios, so that at most activity_rate of the
-        # training motions fail the gate.
+        # small quantiles). Each of the k parts is held to rate / k, so that
+        # at most activity_rate of the motions fail: its threshold is the
+        # rate / k quantile of a log-normal fitted robustly (median and MAD of
+        # the log ratios; the training motions' smallest ratio is not the
+        # tail of new motions), or the empirical quantile where that is lower
+        # (a part that is often still in the training motions).
         medians = {c: np.median(stats[y == c], axis=0) for c in classes.tolist()}
         typical = np.array([medians[c] for c in y.tolist()])
         ratios = stats / np.where(typical > 0, typical, 1.0)
-        self.activity_ratio_ = np.quantile(ratios, self.activity_rate / k, axis=0)
+        level = self.activity_rate / k
+        logs = np.log(np.maximum(ratios, 1e-12))
+        centre = np.median(logs, axis=0)
+        spread = 1.4826 * np.median(np.abs(logs - centre), axis=0)
+        z = -ndtri(level) if level > 0 else np.inf
+        self.activity_ratio_ = np.minimum(
+            np.exp(centre - z * spread), np.quantile(ratios, level, axis=0)
+        )
         self.activity_threshold_ = {
             c: medians[c] * self.activity_ratio_ for c in classes.tolist()
         }
@@ -420,7 +432,7 @@ class MotionSpotter(BaseEstimator):
             )
             for a, b in zip(edges[:-1], edges[1:], strict=True)
         ]
-        return np.sort(np.stack(parts, axis=1), axis=1)
+        return np.sort(np.stack(parts, axis=1), axis=1)[:, : self._gated_parts]
 
     def _active(self, activity, label=None):
         """Windows whose sorted part activities all reach the thresholds."""
