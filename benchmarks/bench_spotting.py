@@ -176,7 +176,7 @@ def run_set(name, X, y, seed, args, novel):
         stride=args.stride,
         **args.spotter,
     )
-    spotter.fit(Xtr, ytr, idle=idle)
+    spotter.fit(Xtr, ytr, idle=None if args.no_idle else idle)
     found, _, seconds = _harness.timed(lambda: spotter.find_events(stream.data))
     report = spotting_report(
         stream.events, found, len(stream.data), frame_rate=FRAME_RATE
@@ -288,6 +288,7 @@ def main(argv=None):
     parser.add_argument("--no-novel", action="store_true")
     parser.add_argument("--speed", action="store_true")
     parser.add_argument("--stride", type=float, default=0.2)
+    parser.add_argument("--no-idle", action="store_true")
     parser.add_argument("--idle-iou", type=float, default=0.25)
     parser.add_argument(
         "--idle-model", choices=("make_stream", "drift"), default="make_stream"

@@ -12,7 +12,8 @@ method is a multi-scale window search:
    class (not the idle class, when examples of "nothing" were given), and
    its length suits that class (the duration prior: within
    ``duration_tolerance`` of the shortest and longest training motions of
-   the class). Its score is the margin to rejection, ``1 -
+   the class), and it moves as much as that class's motions do (the
+   activity gate, ``activity_rate``: idle time is little motion). Its score is the margin to rejection, ``1 -
    unknown_score``, or the largest class probability when the classifier
    cannot reject.
 2. *Non-maximum suppression.* Candidates are taken best score first; a
@@ -37,7 +38,6 @@ from numbers import Integral, Real
 import numpy as np
 import pandas as pd
 from numpy.lib.stride_tricks import sliding_window_view
-from scipy.special import ndtri
 from sklearn.base import BaseEstimator, clone
 from sklearn.utils import check_random_state
 from sklearn.utils.validation import check_is_fitted
@@ -149,6 +149,23 @@ class MotionSpotter(BaseEstimator):
     delay : int or None, default=None
         Frames after a candidate's end before it becomes an event (the
         latency of :meth:`update`); None is half the median training length.
+    activity_rate : float or None, default=0.05
+        False-rejection rate of the activity gate on the training motions, in
+        [0, 1); None turns the gate off. The gate refuses a window labelled
+        ``c`` that moves too little for ``c``: each window is cut into
+        ``activity_segments`` parts, a part's activity is the mean over the
+        channels of its range (in units of the channel's standard deviation
+        over the training motions), and each of the least active half of the
+        parts must reach the class's median activity of the same rank times
+        a ratio, the ``activity_rate / n_parts`` quantile of these ratios over
+        all the training motions, whole and without their first or last
+        ``stride / 2`` (the misalignment of the nearest window). Idle time
+        and windows half on a motion are "little motion" where every part of
+        a motion moves. The rate is met on the training motions; on new
+        motions the rejections are more (see the user guide).
+    activity_segments : int, default=6
+        Parts of a window for the activity gate (at most half the shortest
+        training motion, so that every part has two frames).
 
     Attributes
     ----------
@@ -175,6 +192,17 @@ class MotionSpotter(BaseEstimator):
         The resolved ``delay``.
     min_length_ : int
         The shortest training motion: a recording must be at least as long.
+    channel_scale_ : ndarray of shape (n_channels,)
+        Standard deviation of every channel over the training motions' frames.
+    activity_segments_ : int
+        The parts of the activity gate (``activity_segments``, at most half
+        the shortest training motion).
+    activity_ratio_ : ndarray
+        The gate's ratio of each rank of part (least active first); absent
+        when ``activity_rate`` is None.
+    activity_threshold_ : dict or None
+        ``label -> thresholds`` of the least active half of the parts; None
+        without the gate.
 
     See Also
     --------
@@ -230,7 +258,7 @@ class MotionSpotter(BaseEstimator):
         duration_tolerance=0.25,
         max_overlap=0.25,
         delay=None,
-        activity_rate=0.01,
+        activity_rate=0.05,
         activity_segments=6,
     ):
         self.classifier = classifier
@@ -385,31 +413,31 @@ class MotionSpotter(BaseEstimator):
         frames = np.concatenate([np.asarray(m, dtype=np.float64) for m in motions])
         scale = frames.std(axis=0)
         self.channel_scale_ = np.where(scale > 0, scale, 1.0)
-        stats = np.array(
+        # The windows the spotter scores start up to half a hop off a motion:
+        # each training motion is seen whole and without the first or the
+        # last stride / 2 of its frames.
+        stats, crops = [], []
+        for m in motions:
+            m = np.asarray(m, dtype=np.float64)
+            d = int(self.stride / 2 * len(m))
+            views = [m] if d == 0 or len(m) - d < 2 * k else [m, m[d:], m[:-d]]
+            stats.append(self._activity(m[np.newaxis])[0])
+            crops.append([self._activity(v[np.newaxis])[0] for v in views])
+        stats = np.array(stats)
+        # Each of the least active half of the parts against the class's
+        # median, as a ratio pooled over the classes and the crops (a class
+        # has too few motions for its own small quantiles); each part is held
+        # to the rate / n_parts quantile of its ratios, so that at most
+        # activity_rate of the training motions and crops fail the gate.
+        medians = {c: np.median(stats[y == c], axis=0) for c in classes.tolist()}
+        ratios = np.concatenate(
             [
-                self._activity(np.asarray(m, dtype=np.float64)[np.newaxis])[0]
-                for m in motions
+                np.array(views) / np.where(medians[c] > 0, medians[c], 1.0)
+                for views, c in zip(crops, y.tolist(), strict=True)
             ]
         )
-        # Each sorted part activity against the class's median, as a ratio
-        # pooled over all the classes (a class has too few motions for its own
-        # small quantiles). Each of the k parts is held to rate / k, so that
-        # at most activity_rate of the motions fail: its threshold is the
-        # rate / k quantile of a log-normal fitted robustly (median and MAD of
-        # the log ratios; the training motions' smallest ratio is not the
-        # tail of new motions), or the empirical quantile where that is lower
-        # (a part that is often still in the training motions).
-        medians = {c: np.median(stats[y == c], axis=0) for c in classes.tolist()}
-        typical = np.array([medians[c] for c in y.tolist()])
-        ratios = stats / np.where(typical > 0, typical, 1.0)
-        level = self.activity_rate / k
-        logs = np.log(np.maximum(ratios, 1e-12))
-        centre = np.median(logs, axis=0)
-        spread = 1.4826 * np.median(np.abs(logs - centre), axis=0)
-        z = -ndtri(level) if level > 0 else np.inf
-        self.activity_ratio_ = np.minimum(
-            np.exp(centre - z * spread), np.quantile(ratios, level, axis=0)
-        )
+        level = self.activity_rate / self._gated_parts
+        self.activity_ratio_ = np.quantile(ratios, level, axis=0)
         self.activity_threshold_ = {
             c: medians[c] * self.activity_ratio_ for c in classes.tolist()
         }
@@ -427,9 +455,9 @@ class MotionSpotter(BaseEstimator):
         L = W.shape[1]
         edges = np.linspace(0, L, self.activity_segments_ + 1).round().astype(np.intp)
         parts = [
-            ((W[:, a:b].max(axis=1) - W[:, a:b].min(axis=1)) / self.channel_scale_).mean(
-                axis=1
-            )
+            (
+                (W[:, a:b].max(axis=1) - W[:, a:b].min(axis=1)) / self.channel_scale_
+            ).mean(axis=1)
             for a, b in zip(edges[:-1], edges[1:], strict=True)
         ]
         return np.sort(np.stack(parts, axis=1), axis=1)[:, : self._gated_parts]
@@ -540,9 +568,8 @@ class MotionSpotter(BaseEstimator):
             ):
                 if not ok or (self.idle_label_ is not None and lab == self.idle_label_):
                     continue
-                if (
-                    self.activity_threshold_ is not None
-                    and not self._active(activity[j], lab)
+                if self.activity_threshold_ is not None and not self._active(
+                    activity[j], lab
                 ):
                     continue
                 lo, hi = self.duration_range_[lab]
