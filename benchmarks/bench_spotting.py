@@ -182,7 +182,7 @@ def run_set(name, X, y, seed, args, novel):
         stream.events, found, len(stream.data), frame_rate=FRAME_RATE
     )
     out["spotter"] = _row(report, found, stream, seconds, median)
-    if not args.no_peer and _harness.has_aeon():
+    if not (args.no_peer or args.no_idle) and _harness.has_aeon():
         window = int(round(median))
         hop = max(1, int(round(0.1 * window)))
         peer = OpenSetClassifier(
