@@ -160,8 +160,9 @@ def run_set(name, X, y, seed, args, novel):
         train_stream.data,
         train_stream.events,
         np.quantile(lengths, [0.1, 0.5, 0.9]).round().astype(int),
-        len(Xtr),
+        max(1, int(round(args.idle_count * len(Xtr)))),
         max_iou=args.idle_iou,
+        max_coverage=args.idle_coverage,
         random_state=seed,
     )
     reference = CopulaRecognizer().fit(Xtr, ytr)
@@ -289,6 +290,8 @@ def main(argv=None):
     parser.add_argument("--speed", action="store_true")
     parser.add_argument("--stride", type=float, default=0.2)
     parser.add_argument("--no-idle", action="store_true")
+    parser.add_argument("--idle-coverage", type=float, default=1.0)
+    parser.add_argument("--idle-count", type=float, default=1.0)
     parser.add_argument("--idle-iou", type=float, default=0.25)
     parser.add_argument(
         "--idle-model", choices=("make_stream", "drift"), default="make_stream"

@@ -94,6 +94,59 @@ def test_spotter_silent_on_idle(data):
     assert len(spotter.find_events(rest)) == 0
 
 
+def _sorted_part_activity(motion, scale, n_parts):
+    """Mean channel range over scale of each of n_parts equal parts, sorted."""
+    edges = np.linspace(0, len(motion), n_parts + 1).round().astype(int)
+    parts = [
+        ((motion[a:b].max(0) - motion[a:b].min(0)) / scale).mean()
+        for a, b in zip(edges[:-1], edges[1:])
+    ]
+    return np.sort(parts)
+
+
+def test_activity_gate_rate_on_training_motions(data):
+    """At most activity_rate of the training motions and their half-hop crops fail.
+
+    The activities are recomputed here from their definition (mean over the
+    channels of each part's range in channel standard deviations), not by
+    the spotter's code; the crops drop the first or last stride / 2.
+    """
+    X, y, _, _ = data
+    rate = 0.2
+    spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.02), activity_rate=rate)
+    spotter.fit(X, y)
+    frames = np.concatenate(X)
+    np.testing.assert_allclose(spotter.channel_scale_, frames.std(axis=0))
+    k = spotter.activity_segments_
+    assert k == 6
+    failed = []
+    for m, lab in zip(X, y):
+        d = int(spotter.stride / 2 * len(m))
+        for view in (m, m[d:], m[:-d]):
+            act = _sorted_part_activity(view, spotter.channel_scale_, k)[: k // 2]
+            failed.append(bool((act < spotter.activity_threshold_[lab]).any()))
+    assert 0 < np.mean(failed) <= rate
+
+
+def test_activity_gate_silences_rest_without_rejection(data):
+    """A classifier that cannot reject labels rest; the gate keeps it silent.
+
+    ``CopulaRecognizer()`` without ``reject_rate`` gives every window a
+    class, so ungated (activity_rate=None) and without idle examples the
+    spotter finds events on held, jittered frames; with the gate none.
+    """
+    X, y, stream, _ = data
+    rng = np.random.default_rng(5)
+    rest = np.tile(stream.data[0], (900, 1)) + 0.02 * rng.normal(size=(900, 3))
+    ungated = MotionSpotter(CopulaRecognizer(), activity_rate=None).fit(X, y)
+    gated = MotionSpotter(CopulaRecognizer()).fit(X, y)
+    assert len(ungated.find_events(rest)) > 0
+    assert len(gated.find_events(rest)) == 0
+    f1_ungated = event_scores(stream.events, ungated.find_events(stream.data))[2]
+    f1_gated = event_scores(stream.events, gated.find_events(stream.data))[2]
+    assert f1_gated > f1_ungated
+
+
 def test_spotter_scales_from_training_lengths(data):
     """scales_ are the rounded quantiles of the training lengths; hops a stride."""
     X, y, _, _ = data
@@ -179,6 +232,10 @@ def test_spotter_needs_rejection_or_probabilities(data):
         ({"max_overlap": 1.0}, "max_overlap must be"),
         ({"duration_tolerance": -1}, "duration_tolerance must be"),
         ({"delay": -3}, "delay must be"),
+        ({"activity_rate": 1.0}, "activity_rate must be"),
+        ({"activity_rate": "low"}, "activity_rate must be"),
+        ({"activity_segments": 0}, "activity_segments must be"),
+        ({"activity_segments": 2.5}, "activity_segments must be"),
     ],
 )
 def test_spotter_rejects_bad_parameters(data, params, match):

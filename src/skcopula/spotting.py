@@ -56,7 +56,14 @@ EVENT_COLUMNS = ("start", "end", "label", "score")
 
 
 def idle_windows(
-    recording, events, lengths, n_windows, *, max_iou=0.25, random_state=None
+    recording,
+    events,
+    lengths,
+    n_windows,
+    *,
+    max_iou=0.25,
+    max_coverage=1.0,
+    random_state=None,
 ):
     """Windows of a recording that are no motion, to train the idle class.
 
@@ -80,6 +87,10 @@ def idle_windows(
         tries a window).
     max_iou : float, default=0.25
         Largest intersection over union of a window with an event.
+    max_coverage : float, default=1.0
+        Largest fraction of a window's frames on events (all of them
+        together): a window between two close events can have a small
+        intersection over union with each and still be mostly motion.
     random_state : int, RandomState instance or None, default=None
 
     Returns
@@ -113,7 +124,9 @@ def idle_windows(
         s = int(rng.randint(0, len(values) - L + 1))
         inter = np.maximum(np.minimum(ends, s + L) - np.maximum(starts, s), 0)
         union = (ends - starts) + L - inter
-        if starts.size and (inter / union).max() >= max_iou:
+        if starts.size and (
+            (inter / union).max() >= max_iou or inter.sum() > max_coverage * L
+        ):
             continue
         out.append(values[s : s + L].copy())
     return out
