@@ -99,7 +99,7 @@ def _sorted_part_activity(motion, scale, n_parts):
     edges = np.linspace(0, len(motion), n_parts + 1).round().astype(int)
     parts = [
         ((motion[a:b].max(0) - motion[a:b].min(0)) / scale).mean()
-        for a, b in zip(edges[:-1], edges[1:])
+        for a, b in zip(edges[:-1], edges[1:], strict=True)
     ]
     return np.sort(parts)
 
@@ -120,7 +120,7 @@ def test_activity_gate_rate_on_training_motions(data):
     k = spotter.activity_segments_
     assert k == 6
     failed = []
-    for m, lab in zip(X, y):
+    for m, lab in zip(X, y, strict=True):
         d = int(spotter.stride / 2 * len(m))
         for view in (m, m[d:], m[:-d]):
             act = _sorted_part_activity(view, spotter.channel_scale_, k)[: k // 2]
