@@ -177,8 +177,8 @@ class MotionSpotter(BaseEstimator):
         a motion moves. The rate is met on the training motions; on new
         motions the rejections are more (see the user guide).
     activity_segments : int, default=6
-        Parts of a window for the activity gate (at most half the shortest
-        training motion, so that every part has two frames).
+        Parts of a window for the activity gate (at most the shortest
+        training motion over five, so that every part has five frames).
 
     Attributes
     ----------
@@ -208,8 +208,8 @@ class MotionSpotter(BaseEstimator):
     channel_scale_ : ndarray of shape (n_channels,)
         Standard deviation of every channel over the training motions' frames.
     activity_segments_ : int
-        The parts of the activity gate (``activity_segments``, at most half
-        the shortest training motion).
+        The parts of the activity gate (``activity_segments``, at most the
+        shortest training motion over five).
     activity_ratio_ : ndarray
         The gate's ratio of each rank of part (least active first); absent
         when ``activity_rate`` is None.
@@ -365,6 +365,8 @@ class MotionSpotter(BaseEstimator):
             if self.classifier is None
             else self.classifier
         )
+        self.min_length_ = int(lengths.min())
+        self._fit_activity(motions, y, classes)
         X_fit, y_fit = list(motions), y
         self.idle_label_ = None
         if idle is not None:
@@ -405,8 +407,6 @@ class MotionSpotter(BaseEstimator):
             c: (lengths[y == c].min() / tol, lengths[y == c].max() * tol)
             for c in classes.tolist()
         }
-        self.min_length_ = int(lengths.min())
-        self._fit_activity(motions, y, classes)
         self.delay_ = (
             int(np.median(lengths)) // 2 if self.delay is None else int(self.delay)
         )
@@ -415,8 +415,8 @@ class MotionSpotter(BaseEstimator):
 
     def _fit_activity(self, motions, y, classes):
         """Channel scales and per-class thresholds of the activity gate."""
-        # Parts of at least two frames (one frame has no range).
-        k = int(max(1, min(self.activity_segments, self.min_length_ // 2)))
+        # Parts of at least five frames (a range of fewer is mostly noise).
+        k = int(max(1, min(self.activity_segments, self.min_length_ // 5)))
         self.activity_segments_ = k
         self._gated_parts = -(-k // 2)
         if self.activity_rate is None:
