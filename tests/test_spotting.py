@@ -105,11 +105,12 @@ def _sorted_part_activity(motion, scale, n_parts):
 
 
 def test_activity_gate_rate_on_training_motions(data):
-    """At most activity_rate of the training motions and their half-hop crops fail.
+    """At most activity_rate of the training motions and their half-hop shifts fail.
 
     The activities are recomputed here from their definition (mean over the
     channels of each part's range in channel standard deviations), not by
-    the spotter's code; the crops drop the first or last stride / 2.
+    the spotter's code; the shifts move a motion by stride / 2 of its length
+    either way, its first (last) frame held in the frames it leaves.
     """
     X, y, _, _ = data
     rate = 0.2
@@ -122,7 +123,9 @@ def test_activity_gate_rate_on_training_motions(data):
     failed = []
     for m, lab in zip(X, y, strict=True):
         d = int(spotter.stride / 2 * len(m))
-        for view in (m, m[d:], m[:-d]):
+        early = np.vstack([np.repeat(m[:1], d, axis=0), m[:-d]])
+        late = np.vstack([m[d:], np.repeat(m[-1:], d, axis=0)])
+        for view in (m, early, late):
             act = _sorted_part_activity(view, spotter.channel_scale_, k)[: k // 2]
             failed.append(bool((act < spotter.activity_threshold_[lab]).any()))
     assert 0 < np.mean(failed) <= rate

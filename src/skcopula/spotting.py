@@ -171,8 +171,9 @@ class MotionSpotter(BaseEstimator):
         over the training motions), and each of the least active half of the
         parts must reach the class's median activity of the same rank times
         a ratio, the ``activity_rate / n_parts`` quantile of these ratios over
-        all the training motions, whole and without their first or last
-        ``stride / 2`` (the misalignment of the nearest window). Idle time
+        all the training motions, whole and shifted by ``stride / 2`` of
+        their length (the misalignment of the nearest window, the frames
+        outside the motion held). Idle time
         and windows half on a motion are "little motion" where every part of
         a motion moves. The rate is met on the training motions; on new
         motions the rejections are more (see the user guide).
@@ -248,7 +249,9 @@ class MotionSpotter(BaseEstimator):
     >>> y = np.repeat(["a", "b", "c"], 8)
     >>> practice = make_stream(X, y, random_state=1)  # a session of the training motions
     >>> idle = idle_windows(practice.data, practice.events, [50, 60, 70], 24, random_state=0)
-    >>> spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.05)).fit(X, y, idle=idle)
+    >>> # Few and very regular training motions: a lower rate for the activity gate.
+    >>> spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.05), activity_rate=0.02)
+    >>> spotter = spotter.fit(X, y, idle=idle)
     >>> stream = make_stream([motion(1), motion(2), motion(0)], ["b", "c", "a"], random_state=0)
     >>> stream.events[["start", "end", "label"]]
        start  end label
@@ -427,13 +430,18 @@ class MotionSpotter(BaseEstimator):
         scale = frames.std(axis=0)
         self.channel_scale_ = np.where(scale > 0, scale, 1.0)
         # The windows the spotter scores start up to half a hop off a motion:
-        # each training motion is seen whole and without the first or the
-        # last stride / 2 of its frames.
+        # each training motion is seen whole and shifted by stride / 2 of its
+        # length either way, the frames before (after) it being its first
+        # (last) frame held: the stillest neighbour, so the least activity
+        # that the nearest window of a motion can show.
         stats, crops = [], []
         for m in motions:
             m = np.asarray(m, dtype=np.float64)
             d = int(self.stride / 2 * len(m))
-            views = [m] if d == 0 or len(m) - d < 2 * k else [m, m[d:], m[:-d]]
+            views = [m]
+            if 0 < d < len(m):
+                views.append(np.concatenate([np.repeat(m[:1], d, axis=0), m[:-d]]))
+                views.append(np.concatenate([m[d:], np.repeat(m[-1:], d, axis=0)]))
             stats.append(self._activity(m[np.newaxis])[0])
             crops.append([self._activity(v[np.newaxis])[0] for v in views])
         stats = np.array(stats)
