@@ -5,6 +5,9 @@ Run::
     python benchmarks/bench_spotting.py [--datasets vmg30,natops,...] [--repeats 1]
                                         [--reject-rate 0.02] [--max-test 300]
                                         [--max-train 1000] [--no-peer] [--no-novel]
+                                        [--spotter JSON] [--idle-model drift]
+                                        [--no-idle] [--idle-count 1.0]
+                                        [--idle-iou 0.25] [--idle-coverage 1.0]
 
 On every development-panel set (``benchmarks/_peer_data.py``; an absent set
 is skipped), for each repeat ``r`` (seed ``r``): the motions of every class
@@ -41,6 +44,20 @@ The second table adds never-trained classes: a quarter of the classes (at
 least one, seeded) do not train, and their motions (three parts in four)
 join the test stream; ``novel det.`` is the fraction of them on which an
 event was found.
+
+Ablations and checks: ``--spotter '{"activity_rate": null}'`` passes more
+:class:`~skcopula.MotionSpotter` parameters (JSON; here the activity gate
+off); ``--no-idle`` fits the spotter without examples of nothing (and skips
+the peer, which trains on them); ``--idle-count``, ``--idle-iou`` and
+``--idle-coverage`` set the number of idle examples (a multiple of the
+training motions) and :func:`~skcopula.spotting.idle_windows`' ``max_iou``
+and ``max_coverage``. ``--idle-model drift`` rebuilds the test stream's
+idle stretches with another model than :func:`~skcopula.datasets.make_stream`'s
+(:func:`drift_idle`: a straight drift from the frame before to the frame
+after, a Brownian bridge of 5% of each channel's standard deviation at its
+midpoint, white jitter of 1%; no held frames) while the idle examples still
+come from ``make_stream`` on the training motions: a check that the
+spotter is not tuned to the generator's exact form of rest.
 
 ``--speed`` times ``find_events`` on a VMG30 stream of 30 channels (the 23
 glove sensors and 7 of the 8 quaternion components; the three parts in four
