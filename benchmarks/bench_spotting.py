@@ -40,7 +40,9 @@ idle frames at 100 Hz, the largest emission delay of a matched event over
 the median training length (the online latency, must be <= 1), seconds of
 ``find_events`` per hour of recording at 100 Hz (process CPU seconds, one
 thread: the wall clock of a shared machine moves with the other jobs).
-The second table adds never-trained classes: a quarter of the classes (at
+``gate FR`` is the false rejection of the spotter's activity gate on the
+test motions cut by hand (the fraction it would refuse at their own
+class's thresholds). The second table adds never-trained classes: a quarter of the classes (at
 least one, seeded) do not train, and their motions (three parts in four)
 join the test stream; ``novel det.`` is the fraction of them on which an
 event was found.
@@ -200,6 +202,16 @@ def run_set(name, X, y, seed, args, novel):
         stream.events, found, len(stream.data), frame_rate=FRAME_RATE
     )
     out["spotter"] = _row(report, found, stream, seconds, median)
+    if spotter.activity_threshold_ is not None:
+        # False rejection of the activity gate on the test motions cut by
+        # hand (each at its own class's thresholds).
+        gate = [
+            spotter._active(
+                spotter._activity(np.asarray(X[i], dtype=np.float64)[None])[0], y[i]
+            )
+            for i in test_known
+        ]
+        out["spotter"]["gate_fr"] = 1.0 - float(np.mean(gate))
     if not (args.no_peer or args.no_idle) and _harness.has_aeon():
         window = int(round(median))
         hop = max(1, int(round(0.1 * window)))
@@ -248,6 +260,7 @@ def table(results, novel):
     head += f"{'lat/med':>8}{'s/h':>7}{'peer F1':>9}{'peer FA':>8}"
     if novel:
         head += f"{'novel det.':>11}{'peer nov.':>10}"
+    head += f"{'gate FR':>8}"
     print(head)
     for name, runs in results.items():
 
@@ -268,6 +281,8 @@ def table(results, novel):
         if novel:
             line += f"{mean('spotter', 'novel'):11.2f}"
             line += f"{mean('peer', 'novel'):10.2f}" if has_peer else f"{'-':>10}"
+        gated = [r["spotter"]["gate_fr"] for r in runs if "gate_fr" in r["spotter"]]
+        line += f"{np.mean(gated):8.3f}" if gated else f"{'-':>8}"
         print(line, flush=True)
 
 
