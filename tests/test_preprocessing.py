@@ -321,3 +321,33 @@ def test_resampled_short_motions_raise_no_channel_major_warning():
     with warnings.catch_warnings():
         warnings.simplefilter("error", ChannelMajorWarning)
         CopulaTemplateClassifier().fit(Xt, [0, 0, 1, 1]).predict(Xt[:1].copy())
+
+
+def _linear_reference(motion, n_points):
+    """Linear interpolation of one motion at n_points equally spaced positions."""
+    n_frames = motion.shape[0]
+    grid = np.linspace(0.0, n_frames - 1.0, n_points)
+    left = np.minimum(np.floor(grid).astype(np.intp), n_frames - 2)
+    frac = (grid - left)[:, np.newaxis]
+    return motion[left] * (1.0 - frac) + motion[left + 1] * frac
+
+
+@pytest.mark.filterwarnings("ignore::skcopula.exceptions.ChannelMajorWarning")
+@pytest.mark.parametrize("table_bytes", [1, 8 * 4 * 700, 4 * 2**20])
+def test_resample_linear_equals_the_formula_motion_by_motion(table_bytes, monkeypatch):
+    """Batched linear re-sampling is the one-motion formula, bit for bit, in
+    tables of any size (one motion, a few, all)."""
+    from skcopula import _resampling
+
+    monkeypatch.setattr(_resampling, "TABLE_BYTES", table_bytes)
+    rng = np.random.default_rng(0)
+    lengths = [2, 3, 5, 63, 64, 65, 100, 255, 256, 257, 401, 999]
+    ragged = [np.round(rng.normal(size=(n, 4)) * 50) for n in lengths]
+    equal = np.round(rng.normal(size=(6, 211, 4)) * 50) / 7
+    for motions in (ragged, equal, list(equal)):
+        for n_points in (5, 64, 206, 256, 300):
+            expected = np.stack([_linear_reference(m, n_points) for m in motions])
+            resampler = LowPassResampler(n_points, cutoff=None, method="linear")
+            assert np.array_equal(resampler.fit_transform(motions), expected)
+            batched = _resampling.LinearResampling(motions).resample(n_points)
+            assert np.array_equal(batched, expected)

@@ -195,7 +195,7 @@ def test_recognizer_experts_pool(experts):
 
 def test_pool_weights_favour_the_expert_that_held_out_well():
     """Least held-out log-loss: a decision of noise gets less weight than a true one."""
-    from skcopula.recognizer import _pool_weights
+    from skcopula.recognizer._pool import _pool_weights
 
     rng = np.random.default_rng(0)
     y = np.repeat(np.arange(3), 30)
@@ -408,7 +408,7 @@ def test_recognizer_under_streaming_recognizer():
 def test_recognizer_quantiles_equal_marginal_quantiles():
     """The one-sort quantiles equal skcopula.marginals.marginal_quantiles."""
     from skcopula.marginals import marginal_quantiles
-    from skcopula.recognizer import _quantiles
+    from skcopula.recognizer._views import _quantiles
 
     rng = np.random.default_rng(0)
     V = np.round(rng.normal(size=(4, 17, 3)), 1)  # with ties
@@ -436,10 +436,10 @@ def test_recognizer_predict_memory_within_input_size(
     """Every predict method holds one batch at a time, not the input's features."""
     import tracemalloc
 
-    from skcopula import recognizer
+    from skcopula.recognizer import _transformer
 
     model, X = open_set_and_many
-    monkeypatch.setattr(recognizer, "_BATCH_BYTES", 2**20, raising=False)
+    monkeypatch.setattr(_transformer, "_BATCH_BYTES", 2**20, raising=False)
     getattr(model, method)(X[:2])  # first-call caches outside the measure
     tracemalloc.start()
     try:
@@ -454,15 +454,15 @@ def test_recognizer_predict_memory_within_input_size(
 @pytest.mark.slow
 def test_recognizer_batches_change_no_decision(open_set_and_many, monkeypatch):
     """Decisions are bit-identical in one batch, many batches and one by one."""
-    from skcopula import recognizer
+    from skcopula.recognizer import _transformer
 
     model, X = open_set_and_many
-    monkeypatch.setattr(recognizer, "_BATCH_BYTES", 2**40, raising=False)
+    monkeypatch.setattr(_transformer, "_BATCH_BYTES", 2**40, raising=False)
     whole = model.decision_function(X)
     proba = model.predict_proba(X)
     unknown = model.unknown_score(X)
     alone = np.concatenate([model.decision_function(X[i : i + 1]) for i in (0, 77)])
-    monkeypatch.setattr(recognizer, "_BATCH_BYTES", 2**20)
+    monkeypatch.setattr(_transformer, "_BATCH_BYTES", 2**20)
     assert np.array_equal(model.decision_function(X), whole)
     assert np.array_equal(model.predict_proba(X), proba)
     assert np.array_equal(alone, whole[[0, 77]])
@@ -515,27 +515,6 @@ def test_serial_lags_are_octaves_up_to_half():
     assert serial_lags(63) == (1, 2, 4, 8, 16)
 
 
-@pytest.mark.filterwarnings("ignore::skcopula.exceptions.ChannelMajorWarning")
-@pytest.mark.parametrize("table_bytes", [1, 8 * 4 * 700, 4 * 2**20])
-def test_recognizer_resample_linear_equals_lowpassresampler(table_bytes, monkeypatch):
-    """The views' batched re-sampling is LowPassResampler's, bit for bit."""
-    from skcopula import LowPassResampler, recognizer
-    from skcopula.recognizer import _LinearResampling
-
-    monkeypatch.setattr(recognizer, "_TABLE_BYTES", table_bytes)
-
-    rng = np.random.default_rng(0)
-    lengths = [2, 3, 5, 63, 64, 65, 100, 255, 256, 257, 401, 999]
-    ragged = [np.round(rng.normal(size=(n, 4)) * 50) for n in lengths]
-    equal = np.round(rng.normal(size=(6, 211, 4)) * 50) / 7
-    for motions in (ragged, equal, list(equal)):
-        for n_points in (5, 64, 206, 256, 300):
-            resampler = LowPassResampler(n_points, cutoff=None, method="linear")
-            expected = resampler.fit(motions).transform(motions)
-            resampled = _LinearResampling(motions).resample(n_points)
-            assert np.array_equal(resampled, expected)
-
-
 def _serial_reference(S, lags):
     """The serial view from scipy mid-ranks of positions and velocities."""
     from scipy.stats import rankdata
@@ -554,7 +533,7 @@ def _serial_reference(S, lags):
 def test_recognizer_rank_autocorrelation_equals_scipy_formula(kind, monkeypatch):
     """The serial view is the rankdata formula bit for bit, chunked or not."""
     from skcopula import dependence
-    from skcopula.recognizer import _rank_autocorrelation
+    from skcopula.recognizer._serial import _rank_autocorrelation
 
     rng = np.random.default_rng(1)
     S = rng.normal(size=(9, 256, 5)).cumsum(axis=1)
@@ -580,7 +559,7 @@ def test_recognizer_views_equal_the_resamplers_and_views_one_by_one():
     alone = np.concatenate([views.transform(X[i : i + 1]) for i in range(3)])
     assert np.array_equal(whole[:3], alone)
     # The serial view of the batch is that of resampler_'s re-sampled motions.
-    from skcopula.recognizer import _rank_autocorrelation
+    from skcopula.recognizer._serial import _rank_autocorrelation
 
     S = views.serial_resampler_.transform(X)
     serial = _rank_autocorrelation(S, views.serial_lags_)
@@ -596,7 +575,7 @@ def test_recognizer_dependence_view_equals_dependence_features(quantised, length
     Short motions (serial view at n_points: one ranking for both views) and
     long ones (the serial view at its own length).
     """
-    from skcopula.recognizer import _rank_autocorrelation
+    from skcopula.recognizer._serial import _rank_autocorrelation
 
     X, y = _data(lengths=lengths)
     if quantised:  # glove-like ties and a still joint

@@ -55,6 +55,7 @@ LAYERS = (
             "dependence",
             "marginals",
             "_segments",
+            "_resampling",
             "distances",
             "templates",
             "_covariance",
@@ -62,7 +63,8 @@ LAYERS = (
         ),
         "the measures (eq. 5-8, Kendall, Gini, Blomqvist, lagged Spearman) and "
         "the one constant-channel rule; marginal quantiles; segments, velocity "
-        "and time channels, the block machinery; the t-norm (eq. 10), eq. 11, "
+        "and time channels, the block machinery; linear re-sampling of many "
+        "motions at once; the t-norm (eq. 10), eq. 11, "
         "the SPD geometry and the one metric table; templates (eq. 9, Frechet), "
         "closed-form leave-one-out distances, nearest-template labels; class "
         "locations of held-out scores, the Ledoit-Wolf weight and one shrunk "
@@ -87,7 +89,9 @@ LAYERS = (
         "`LowPassResampler`; `CopulaTemplateClassifier` (the paper only); "
         "`CopulaMatrices`, `MarginalQuantiles`; `NearestTemplate`, "
         "`DistanceFusion`; `OpenSetClassifier`; `DependenceFeatures`; "
-        "`CopulaRecognizer`; the paper's baselines",
+        "`CopulaRecognizer` (the `recognizer` package: its view table, views "
+        "transformer, leave-one-out ridge, pooled vote and estimator, a module "
+        "each); the paper's baselines",
     ),
     Layer(
         4,

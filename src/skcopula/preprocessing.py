@@ -14,6 +14,7 @@ from sklearn.utils.validation import check_is_fitted
 
 from ._compat import Interval, StrOptions
 from ._persistence import VersionedPickleMixin
+from ._resampling import LinearResampling
 from ._sequences import (
     channel_names,
     check_motions,
@@ -146,16 +147,6 @@ def _equal_interval_positions(n_frames, n_points):
     return np.rint(np.linspace(0.0, n_frames - 1.0, n_points)).astype(np.intp)
 
 
-def _resample_one(motion, n_points, method):
-    n_frames = motion.shape[0]
-    if method == "equal_interval":
-        return motion[_equal_interval_positions(n_frames, n_points)]
-    grid = np.linspace(0.0, n_frames - 1.0, n_points)
-    left = np.minimum(np.floor(grid).astype(np.intp), n_frames - 2)
-    frac = (grid - left)[:, np.newaxis]
-    return motion[left] * (1.0 - frac) + motion[left + 1] * frac
-
-
 def resample(X, n_points, *, method="equal_interval"):
     """Take ``n_points`` frames of every motion at equal intervals.
 
@@ -198,10 +189,14 @@ def resample(X, n_points, *, method="equal_interval"):
         raise ValueError(f"n_points must be an integer >= 2; got {n_points!r}.")
     # The output is time-major by construction, also when n_points is less
     # than the channel count: marked so that no channel-major warning follows.
-    if isinstance(motions, np.ndarray) and method == "equal_interval":
+    if method == "linear":
+        out = LinearResampling(motions).resample(n_points)
+    elif isinstance(motions, np.ndarray):
         out = motions[:, _equal_interval_positions(motions.shape[1], n_points)]
     else:
-        out = np.stack([_resample_one(m, n_points, method) for m in motions])
+        out = np.stack(
+            [m[_equal_interval_positions(len(m), n_points)] for m in motions]
+        )
     return mark_time_major(out)
 
 

@@ -1,0 +1,301 @@
+"""The experts judging the view features and their pool (:class:`_PooledVote`)."""
+
+import warnings
+
+import numpy as np
+from scipy.optimize import minimize, minimize_scalar
+from scipy.special import log_softmax
+from sklearn.base import BaseEstimator, ClassifierMixin
+
+from ..templates import weighted_templates
+from ._ridge import DEFAULT_ALPHAS, loo_ridge
+
+__all__ = [
+    "DEFAULT_EXPERTS",
+    "EXPERTS",
+    "N_TREES",
+    "TREES_MIN_PER_CLASS",
+    "TREE_MAX_FEATURES",
+]
+
+#: The experts that judge the view features, pooled.
+EXPERTS = ("ridge", "template", "trees")
+#: The default experts: the linear ones. With the trees the default split
+#: gains 3.4 points on the panel mean, but at the paper's 1/10 protocol the
+#: model costs 0.95 of MiniRocket's CPU time instead of about 0.2 (the
+#: trees on PenDigits' 1 100 training motions, and on NATOPS' 4 000
+#: features): opt in with ``experts=EXPERTS``.
+DEFAULT_EXPERTS = ("ridge", "template")
+#: The trees expert: extremely randomised trees with QUANT's settings (many
+#: trees, a tenth of the features tried at every split, entropy), bootstrap
+#: samples for out-of-bag decisions.
+N_TREES = 200
+TREE_MAX_FEATURES = 0.1
+#: Training motions every class needs for the trees expert to join the pool
+#: beside a linear expert (with 2 or 3 a class, the trees changed the rate
+#: of two of three panel sets by less than half a point, at 5 to 15 times
+#: the linear experts' cost).
+TREES_MIN_PER_CLASS = 5
+
+
+def _fit_temperature(decision, y_index):
+    """Temperature of the softmax with the least log-loss on held-out decisions."""
+
+    def log_loss(log_t):
+        p = log_softmax(decision / np.exp(log_t), axis=1)
+        return -np.mean(p[np.arange(len(p)), y_index])
+
+    result = minimize_scalar(log_loss, bounds=(-7.0, 7.0), method="bounded")
+    return float(np.exp(result.x))
+
+
+def _pool_weights(decisions, y_index, held):
+    """Weight of every expert's decision: least log-loss of their weighted sum.
+
+    ``decisions`` maps the experts to their held-out decisions of the
+    training motions ``(n, n_classes)``; the weights (between ``e^-7`` and
+    ``e^7``, fitted on their logarithms) minimise the log-loss of the
+    softmax of the weighted sum on the motions ``held`` (those with a
+    held-out decision), so that an expert that held out badly, or that says
+    what another already says, gets little weight. With fewer than two such
+    motions the first expert alone decides.
+    """
+    names = list(decisions)
+    if held.sum() < 2:
+        return {name: float(i == 0) for i, name in enumerate(names)}
+    parts = [decisions[name][held] for name in names]
+    rows = np.arange(int(held.sum())), y_index[held]
+
+    def log_loss(log_w):
+        pooled = sum(np.exp(w) * d for w, d in zip(log_w, parts, strict=True))
+        return -np.mean(log_softmax(pooled, axis=1)[rows])
+
+    bounds = [(-7.0, 7.0)] * len(names)
+    result = minimize(log_loss, np.zeros(len(names)), method="L-BFGS-B", bounds=bounds)
+    return {name: float(np.exp(w)) for name, w in zip(names, result.x, strict=True)}
+
+
+def _view_weights(F, view_slices):
+    """Mean of the features and a weight per column: views of equal mean square.
+
+    Every view's columns get ``1 / sqrt(n_views * e)``, ``e`` the mean over
+    the motions of the squared norm of the view's centred features, so that
+    every view weighs the same in a squared distance of weighted features.
+    """
+    mean = F.mean(axis=0)
+    weights = np.ones(F.shape[1])
+    for sl in view_slices:
+        centred = F[:, sl] - mean[sl]
+        norm = np.mean(np.einsum("ij,ij->i", centred, centred))
+        weights[sl] = 1.0 / np.sqrt(max(norm, 1e-300) * len(view_slices))
+    return mean, weights
+
+
+def _squared_distances(G, templates):
+    """Squared Euclidean distances of the rows of G to every template."""
+    d = (
+        np.einsum("ij,ij->i", G, G)[:, None]
+        - 2.0 * G @ templates.T
+        + np.einsum("ij,ij->i", templates, templates)[None, :]
+    )
+    return np.maximum(d, 0.0)
+
+
+class _PooledVote(ClassifierMixin, BaseEstimator):
+    """Two experts on the view features, pooled: ridge votes and templates.
+
+    ``y`` are class indices ``0 .. K-1``. The ridge expert is one
+    leave-one-out ridge per view (targets +1 for the class, -1 for the
+    others), its decision the sum of the views'. The template expert is the
+    nearest class mean (a template, as in the paper's eq. 9) of the centred
+    features, every view weighted so that its mean squared norm is
+    ``1 / n_views``. Each expert's decision is divided by a temperature
+    fitted on its leave-one-out decisions (the ridge's in closed form, the
+    templates' by rebuilding the own-class mean without the motion), and the
+    pooled decision is their mean: a log-linear pool, in which an expert that
+    held out badly has a large temperature and little say.
+    """
+
+    def __init__(
+        self,
+        view_slices=None,
+        alphas=DEFAULT_ALPHAS,
+        experts=DEFAULT_EXPERTS,
+        random_state=0,
+    ):
+        self.view_slices = view_slices
+        self.alphas = alphas
+        self.experts = experts
+        self.random_state = random_state
+
+    def _ridge(self, F, Y):
+        self.alpha_ = []
+        coef = np.zeros((Y.shape[1], F.shape[1]))
+        intercept = np.zeros(Y.shape[1])
+        loo = np.zeros_like(Y)
+        for sl in self.view_slices:
+            alpha, w, b, held_out = loo_ridge(F[:, sl], Y, self.alphas)
+            self.alpha_.append(alpha)
+            coef[:, sl] = w.T
+            intercept += b
+            loo += held_out
+        return coef, intercept, loo
+
+    def _templates(self, F, y):
+        self.mean_, self.weights_ = _view_weights(F, self.view_slices)
+        G = (F - self.mean_) * self.weights_
+        counts = np.bincount(y, minlength=self.n_classes_).astype(np.float64)
+        templates = weighted_templates(G, y, self.n_classes_)  # eq. 9
+        loo = _squared_distances(G, templates)
+        own = counts[y]
+        rows = np.arange(len(y))
+        # Without motion i its class mean moves away from it: x - m' equals
+        # n / (n - 1) (x - m); a class of one motion has no template left.
+        with np.errstate(divide="ignore"):
+            loo[rows, y] = np.where(
+                own > 1, loo[rows, y] * (own / np.maximum(own - 1, 1)) ** 2, np.inf
+            )
+        return templates, loo
+
+    def fit(self, F, y):
+        y = np.asarray(y)
+        self.n_classes_ = int(y.max()) + 1
+        self.n_features_in_ = F.shape[1]
+        Y = -np.ones((len(y), self.n_classes_))
+        Y[np.arange(len(y)), y] = 1.0
+        # Motions whose class has another motion: the only ones with a
+        # meaningful held-out decision.
+        held = np.bincount(y, minlength=self.n_classes_)[y] > 1
+        self.temperatures_ = {}
+        loo_parts = []
+        if "ridge" in self.experts:
+            self.ridge_coef_, self.ridge_intercept_, loo = self._ridge(F, Y)
+            t = _fit_temperature(loo[held], y[held]) if held.sum() >= 2 else 1.0
+            self.temperatures_["ridge"] = t
+            loo_parts.append(loo / t)
+        if "template" in self.experts:
+            self.templates_, loo = self._templates(F, y)
+            if held.sum() >= 2:
+                finite = np.where(np.isfinite(loo[held]), loo[held], np.nan)
+                filled = np.where(np.isnan(finite), np.nanmax(finite), finite)
+                t = _fit_temperature(-filled, y[held])
+            else:  # one motion per class: the typical gap between templates
+                gaps = _squared_distances(self.templates_, self.templates_)
+                gap = np.median(gaps[np.triu_indices(self.n_classes_, 1)])
+                t = float(gap) if gap > 0 else 1.0
+            self.temperatures_["template"] = t
+            loo_parts.append(-loo / t)
+        self.held_out_ = held
+        linear = sum(loo_parts) / len(loo_parts) if loo_parts else 0.0
+        self.pool_weights_ = {"linear": 1.0} if loo_parts else {}
+        counts = np.bincount(y, minlength=self.n_classes_)
+        if "trees" in self.experts and (
+            not loo_parts or counts.min() >= TREES_MIN_PER_CLASS
+        ):
+            loo_trees = self._trees(F, y)
+            parts = {"linear": linear} if loo_parts else {}
+            parts["trees"] = loo_trees
+            self.pool_weights_ = _pool_weights(parts, y, held)
+            linear = self.pool_weights_.get("linear", 0.0) * linear
+            linear = linear + self.pool_weights_["trees"] * loo_trees
+        self.loo_decision_ = linear
+        if held.sum() >= 2:
+            self.temperature_ = _fit_temperature(self.loo_decision_[held], y[held])
+        else:
+            self.temperature_ = 1.0
+        self._linear_part()
+        return self
+
+    def _trees(self, F, y):
+        """Fit the trees expert; its out-of-bag log-probabilities."""
+        from sklearn.ensemble import ExtraTreesClassifier
+
+        self.trees_ = ExtraTreesClassifier(
+            n_estimators=N_TREES,
+            max_features=TREE_MAX_FEATURES,
+            criterion="entropy",
+            bootstrap=True,
+            oob_score=True,
+            random_state=self.random_state,
+            n_jobs=1,
+        )
+        with warnings.catch_warnings():  # a motion in every bootstrap sample
+            warnings.simplefilter("ignore", UserWarning)
+            self.trees_.fit(F, y)
+        oob = np.nan_to_num(self.trees_.oob_decision_function_, nan=0.0)
+        # A motion no tree left out has no held-out vote: uniform.
+        oob[oob.sum(axis=1) == 0] = 1.0 / self.n_classes_
+        return self._log_votes(oob)
+
+    def _log_votes(self, proba):
+        """Log of the trees' vote shares, floored at half a tree's vote."""
+        return np.log(np.maximum(proba, 0.5 / N_TREES))
+
+    def _linear_part(self):
+        """The decision as one linear model, up to a term common to all classes."""
+        n_experts = len(self.temperatures_)
+        coef = 0.0
+        intercept = 0.0
+        if "ridge" in self.temperatures_:
+            t = self.temperatures_["ridge"]
+            coef = coef + self.ridge_coef_ / t
+            intercept = intercept + self.ridge_intercept_ / t
+        if "template" in self.temperatures_:
+            t = self.temperatures_["template"]
+            # -|G - c|^2 = -|G|^2 + 2 G.c - |c|^2 with G = (F - mean) * weights
+            scaled = self.templates_ * self.weights_
+            coef = coef + 2.0 * scaled / t
+            intercept = (
+                intercept
+                - (
+                    2.0 * scaled @ self.mean_
+                    + np.einsum("ij,ij->i", self.templates_, self.templates_)
+                )
+                / t
+            )
+        weight = self.pool_weights_.get("linear", 0.0)
+        self.coef_ = weight * coef / max(n_experts, 1)
+        self.intercept_ = weight * intercept / max(n_experts, 1)
+        if isinstance(self.coef_, float):  # the trees expert alone
+            self.coef_ = np.zeros((self.n_classes_, self.n_features_in_))
+            self.intercept_ = np.zeros(self.n_classes_)
+
+    def _linear_decision(self, F):
+        """The ridge and template experts' pooled decision (before weighting)."""
+        parts = []
+        if "ridge" in self.temperatures_:
+            ridge = F @ self.ridge_coef_.T + self.ridge_intercept_
+            parts.append(ridge / self.temperatures_["ridge"])
+        if "template" in self.temperatures_:
+            G = (F - self.mean_) * self.weights_
+            distances = _squared_distances(G, self.templates_)
+            parts.append(-distances / self.temperatures_["template"])
+        return sum(parts) / len(parts)
+
+    def decision_function(self, F, per_motion=False):
+        """Pooled decision; ``per_motion`` runs the linear part row by row.
+
+        The trees' votes of a motion do not depend on the rows predicted
+        with it (every tree's leaf values are summed tree by tree, row by
+        row), so they run a batch at a time; the matrix products of the
+        linear part round by their number of rows, so ``per_motion`` gives
+        every motion the decision it has alone, bit for bit.
+        """
+        F = np.asarray(F)
+        decision = 0.0
+        weight = self.pool_weights_.get("linear", 0.0)
+        if weight:
+            if per_motion:
+                linear = np.concatenate(
+                    [self._linear_decision(F[i : i + 1]) for i in range(len(F))]
+                )
+            else:
+                linear = self._linear_decision(F)
+            decision = weight * linear
+        if "trees" in self.pool_weights_:
+            votes = self._log_votes(self.trees_.predict_proba(F))
+            decision = decision + self.pool_weights_["trees"] * votes
+        return decision
+
+    def predict(self, F):
+        return np.argmax(self.decision_function(F), axis=1)

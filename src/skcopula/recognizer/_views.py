@@ -1,0 +1,258 @@
+"""The views of the recogniser, one entry each in :data:`VIEW_TABLE`.
+
+A view maps a batch of validated motions to columns of the feature table.
+Its entry (a :class:`View`) gives the three things the views transformer
+needs of it: ``features(batch)``, the ``(n_motions, width)`` columns of a
+:class:`ViewBatch`; ``names(views, channels)``, their names; ``width(views,
+m)``, their count for ``m`` channels (known before any feature is computed,
+to refuse a table that cannot fit in memory). ``views`` is the fitted
+transformer (its ``n_points``, ``serial_points_``, ``serial_lags_``,
+``dependence_`` and ``lagged_``). A fourth, optional, ``groups(views, m)``
+gives the columns that are divided by their spread in training, one row of
+column indices (within the view) per group: every quantile of a channel
+shares its channel's spread; a view without groups (rank correlations,
+already on one scale) is left as it is.
+"""
+
+from collections.abc import Callable
+from typing import NamedTuple
+
+import numpy as np
+
+from .._resampling import LinearResampling
+from .._segments import segment_bounds, with_velocity
+from .._sequences import mark_time_major
+from ..marginals import quantile_levels
+from ..preprocessing import low_pass
+from ._serial import _rank_autocorrelation, _serial_ranks
+
+__all__ = ["VIEWS", "VIEW_TABLE", "View", "ViewBatch"]
+
+#: Lags of the "lagged" view, fractions of the motion length.
+LAGS = (0.1, 0.25)
+#: Time scales of the "increments" view, fractions of the motion length.
+INCREMENT_SCALES = (1 / 64, 1 / 16, 1 / 4)
+#: Segments (pyramid levels) of the "segments" view.
+SEGMENT_LEVELS = (2, 4)
+#: Quantiles per channel: whole motion and increments, and per segment.
+N_QUANTILES = 5
+N_SEGMENT_QUANTILES = 3
+
+
+class View(NamedTuple):
+    """One view of the recogniser: its features, their names, their count."""
+
+    features: Callable
+    names: Callable
+    width: Callable
+    groups: Callable | None = None
+
+
+class ViewBatch:
+    """A batch of validated motions and what several views share, computed once.
+
+    The motions are low-pass filtered once when the transformer has a
+    ``cutoff``; :meth:`resampled` re-samples them linearly to any length
+    (once per length), :attr:`positions` at ``n_points`` frames,
+    :attr:`velocity` their positions and first differences;
+    :meth:`shared` keeps any other intermediate result of the batch.
+    """
+
+    def __init__(self, motions, views):
+        if views.cutoff is not None:  # one filter for every re-sampling
+            motions = low_pass(motions, cutoff=views.cutoff)
+        self.views = views
+        self.n_motions = len(motions)
+        self._resampling = LinearResampling(motions)
+        self._cache = {}
+
+    def shared(self, key, compute):
+        """``compute()``, computed once per batch under ``key``."""
+        if key not in self._cache:
+            self._cache[key] = compute()
+        return self._cache[key]
+
+    def resampled(self, n_points):
+        """The motions linearly re-sampled to ``n_points``, ``(n, n_points, m)``."""
+        # 64 frames may be fewer than the channels: marked time-major.
+        return self.shared(
+            ("resampled", n_points),
+            lambda: mark_time_major(self._resampling.resample(n_points)),
+        )
+
+    @property
+    def positions(self):
+        """The motions at ``n_points`` frames."""
+        return self.resampled(self.views.resampler_.n_points)
+
+    @property
+    def velocity(self):
+        """Positions and first differences at ``n_points``, ``(n, T - 1, 2 m)``."""
+        return self.shared("velocity", lambda: with_velocity(self.positions))
+
+
+def _quantiles(V, n_quantiles):
+    """:func:`~skcopula.marginals.marginal_quantiles` of equal-length motions.
+
+    The same linear interpolation between order statistics, from one sort of
+    every channel (faster than :func:`numpy.quantile`'s partitions for
+    several quantiles at once); shape ``(n, m, n_quantiles)``.
+    """
+    S = np.sort(V, axis=1)
+    position = quantile_levels(n_quantiles) * (V.shape[1] - 1)
+    low = np.floor(position).astype(np.intp)
+    high = np.minimum(low + 1, V.shape[1] - 1)
+    frac = (position - low)[None, :, None]
+    q = S[:, low] * (1.0 - frac) + S[:, high] * frac
+    return q.transpose(0, 2, 1)
+
+
+def _quantile_names(channels, n_quantiles, tag=""):
+    percents = [f"q{100 * p:g}" for p in quantile_levels(n_quantiles)]
+    return [f"{p}[{c}]{tag}" for c in channels for p in percents]
+
+
+def _velocity_names(channels):
+    return list(channels) + [f"d({c})" for c in channels]
+
+
+# ---------------------------------------------------------------------------
+# "dependence" and "autocorrelation": one ranking serves both
+
+
+def _shares_ranks(views):
+    """Whether both views rank the same frames (the serial view at n_points)."""
+    return (
+        "dependence" in views.views
+        and "autocorrelation" in views.views
+        and views.serial_points_ == views.n_points
+    )
+
+
+def _ranks(batch):
+    """The serial ranks of the positions at n_points (see :func:`_serial_ranks`)."""
+    views = batch.views
+    lags = views.serial_lags_ if _shares_ranks(views) else ()
+    spearman = "dependence" in views.views
+    return batch.shared(
+        "ranks", lambda: _serial_ranks(batch.positions, lags, spearman=spearman)
+    )
+
+
+def _dependence(batch):
+    gram = _ranks(batch)[1]
+    iu = np.triu_indices(gram.shape[1], k=1)
+    return gram[:, iu[0], iu[1]]
+
+
+def _autocorrelation(batch):
+    views = batch.views
+    if _shares_ranks(views):
+        return _ranks(batch)[0]
+    S = batch.resampled(views.serial_resampler_.n_points)
+    return _rank_autocorrelation(S, views.serial_lags_)
+
+
+def _autocorrelation_names(views, channels):
+    return [
+        f"rho[{c}->{c}]@lag{lag}/{views.serial_points_}"
+        for lag in views.serial_lags_
+        for c in _velocity_names(channels)
+    ]
+
+
+# ---------------------------------------------------------------------------
+# The marginal views: quantiles of positions, velocities and increments
+
+
+def _segment_quantiles(V):
+    out = []
+    for level in SEGMENT_LEVELS:
+        bounds = segment_bounds(V.shape[1], level)
+        for s in range(level):
+            seg = V[:, bounds[s] : bounds[s + 1]]
+            out.append(_quantiles(seg, N_SEGMENT_QUANTILES).reshape(len(V), -1))
+    return np.concatenate(out, axis=1)
+
+
+def _segment_names(views, channels):
+    return [
+        name
+        for level in SEGMENT_LEVELS
+        for s in range(1, level + 1)
+        for name in _quantile_names(
+            _velocity_names(channels), N_SEGMENT_QUANTILES, f"@{level}.{s}"
+        )
+    ]
+
+
+def _segment_groups(views, m):
+    width = sum(SEGMENT_LEVELS) * 2 * m * N_SEGMENT_QUANTILES
+    cols = np.arange(width).reshape(-1, 2 * m, N_SEGMENT_QUANTILES)
+    return cols.transpose(1, 0, 2).reshape(2 * m, -1)
+
+
+def _increment_frames(n_frames):
+    return tuple(max(1, int(np.rint(s * n_frames))) for s in INCREMENT_SCALES)
+
+
+def _increments(Z):
+    """Increments at every scale, cropped to the frames all scales have."""
+    steps = _increment_frames(Z.shape[1])
+    T = Z.shape[1] - max(steps)
+    return np.concatenate([(Z[:, d:] - Z[:, :-d])[:, -T:] for d in steps], axis=2)
+
+
+def _increment_names(views, channels):
+    steps = [f"{s:g}" for s in INCREMENT_SCALES]
+    return _quantile_names(
+        [f"inc{d}({c})" for d in steps for c in channels], N_QUANTILES
+    )
+
+
+#: Every view: name -> :class:`View`. One entry adds a view.
+VIEW_TABLE = {
+    "dependence": View(
+        features=_dependence,
+        names=lambda views, channels: views.dependence_.get_feature_names_out(channels),
+        width=lambda views, m: views.dependence_.n_features_out_,
+    ),
+    "lagged": View(
+        features=lambda batch: batch.views.lagged_.transform(batch.positions),
+        names=lambda views, channels: views.lagged_.get_feature_names_out(channels),
+        width=lambda views, m: views.lagged_.n_features_out_,
+    ),
+    "autocorrelation": View(
+        features=_autocorrelation,
+        names=_autocorrelation_names,
+        width=lambda views, m: len(views.serial_lags_) * 2 * m,
+    ),
+    "quantiles": View(
+        features=lambda batch: _quantiles(batch.velocity, N_QUANTILES).reshape(
+            batch.n_motions, -1
+        ),
+        names=lambda views, channels: _quantile_names(
+            _velocity_names(channels), N_QUANTILES
+        ),
+        width=lambda views, m: 2 * m * N_QUANTILES,
+        groups=lambda views, m: np.arange(2 * m * N_QUANTILES).reshape(2 * m, -1),
+    ),
+    "segments": View(
+        features=lambda batch: _segment_quantiles(batch.velocity),
+        names=_segment_names,
+        width=lambda views, m: sum(SEGMENT_LEVELS) * 2 * m * N_SEGMENT_QUANTILES,
+        groups=_segment_groups,
+    ),
+    "increments": View(
+        features=lambda batch: _quantiles(
+            _increments(batch.positions), N_QUANTILES
+        ).reshape(batch.n_motions, -1),
+        names=_increment_names,
+        width=lambda views, m: len(INCREMENT_SCALES) * m * N_QUANTILES,
+        groups=lambda views, m: np.arange(
+            len(INCREMENT_SCALES) * m * N_QUANTILES
+        ).reshape(-1, N_QUANTILES),
+    ),
+}
+#: The default views, in the order of the feature table.
+VIEWS = tuple(VIEW_TABLE)
