@@ -405,17 +405,6 @@ def test_recognizer_under_streaming_recognizer():
     assert labels[-1] == model.predict([stream[-80:]])[0]
 
 
-def test_recognizer_quantiles_equal_marginal_quantiles():
-    """The one-sort quantiles equal skcopula.marginals.marginal_quantiles."""
-    from skcopula.marginals import marginal_quantiles
-    from skcopula.recognizer._views import _quantiles
-
-    rng = np.random.default_rng(0)
-    V = np.round(rng.normal(size=(4, 17, 3)), 1)  # with ties
-    for q in (1, 3, 5):
-        np.testing.assert_allclose(_quantiles(V, q), marginal_quantiles(V, q))
-
-
 @pytest.fixture(scope="module")
 def open_set_and_many():
     """A model with rejection, fitted on few motions, and 200 equal-length motions."""

@@ -11,7 +11,7 @@ means under one shrunk covariance, with closed-form leave-one-out).
 
 import numpy as np
 
-from .templates import weighted_templates
+from .templates import leave_one_out_factor, weighted_templates
 
 __all__ = ["SharedCovariance", "class_locations", "ledoit_wolf_shrinkage"]
 
@@ -189,7 +189,8 @@ class SharedCovariance:
         K0 = self._inverse(gram, max(n - 1, 1), s)
         q = self._squared_norms(R, K0, R, self._lam, self._dual)
         own = counts[y_encoded]
-        b = own / np.maximum(own - 1, 1)
+        # n_k / (n_k - 1); a row alone in its class has no distance (NaN below).
+        b = np.where(own > 1, leave_one_out_factor(y_encoded, n_classes), 1.0)
         beta = (1.0 - s) * b / max(n - 1, 1)
         with np.errstate(divide="ignore", invalid="ignore"):
             held = b**2 * q / (1.0 - beta * q)

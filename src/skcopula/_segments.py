@@ -17,7 +17,7 @@ import numpy as np
 
 from . import dependence
 from ._sequences import motion_lengths
-from .marginals import _quantiles_validated
+from .marginals import quantiles_validated
 
 __all__ = [
     "check_lags",
@@ -207,7 +207,7 @@ def pyramid_blocks(
                 values = dependence._lagged_validated(segment, lag)
                 blocks.append(("lagged", lag, level, s, values))
             if n_quantiles is not None:
-                values = _quantiles_validated(segment, n_quantiles)
+                values = quantiles_validated(segment, n_quantiles)
                 marginal.append(("marginal", None, level, s, values))
     return blocks + marginal
 

@@ -54,8 +54,8 @@ def marginal_quantiles(X, n_quantiles=5):
         motions.
     n_quantiles : int, default=5
         Number of quantiles, taken at the probabilities of
-        :func:`quantile_levels` with linear interpolation
-        (:func:`numpy.quantile`'s default).
+        :func:`quantile_levels` with linear interpolation between order
+        statistics (:func:`numpy.quantile`'s default method).
 
     Returns
     -------
@@ -70,12 +70,30 @@ def marginal_quantiles(X, n_quantiles=5):
     array([[[2.5, 7.5]]])
     """
     motions, _ = check_motions(X, min_frames=1)
-    return _quantiles_validated(motions, n_quantiles)
+    return quantiles_validated(motions, n_quantiles)
 
 
-def _quantiles_validated(motions, n_quantiles):
-    """:func:`marginal_quantiles` of motions already in the internal form."""
+def quantiles_validated(motions, n_quantiles):
+    """:func:`marginal_quantiles` of motions already validated (the internal form).
+
+    One sort of every channel, then the linear interpolation between the two
+    order statistics around position ``p (T - 1)`` (numpy's default method,
+    faster than :func:`numpy.quantile`'s partitions for several quantiles at
+    once, equal to it up to rounding); shape ``(n, m, n_quantiles)``.
+    """
     levels = quantile_levels(n_quantiles)
     if isinstance(motions, np.ndarray):
-        return np.moveaxis(np.quantile(motions, levels, axis=1), 0, -1)
-    return np.stack([np.quantile(m, levels, axis=0).T for m in motions])
+        return _sorted_quantiles(np.sort(motions, axis=1), levels)
+    return np.stack(
+        [_sorted_quantiles(np.sort(m, axis=0)[np.newaxis], levels)[0] for m in motions]
+    )
+
+
+def _sorted_quantiles(S, levels):
+    """Quantiles ``(n, m, q)`` of motions ``(n, T, m)`` sorted along frames."""
+    position = levels * (S.shape[1] - 1)
+    low = np.floor(position).astype(np.intp)
+    high = np.minimum(low + 1, S.shape[1] - 1)
+    frac = (position - low)[None, :, None]
+    q = S[:, low] * (1.0 - frac) + S[:, high] * frac
+    return q.transpose(0, 2, 1)

@@ -20,7 +20,7 @@ from .._sequences import (
 )
 from ..rejection import OpenSetMixin, model_can_reject
 from ..templates import weighted_templates
-from ._pool import DEFAULT_EXPERTS, EXPERTS, _PooledVote, _view_weights
+from ._pool import DEFAULT_EXPERTS, EXPERTS, _PooledVote
 from ._ridge import DEFAULT_ALPHAS
 from ._transformer import _CopulaViews
 from ._views import VIEW_TABLE, VIEWS
@@ -562,8 +562,7 @@ class CopulaRecognizer(
         vote = self.pipeline_[-1]
         y_index = np.searchsorted(self.classes_, y)
         n_classes = len(self.classes_)
-        mean, weights = _view_weights(F, self.view_slices_)
-        self._unknown_state = {"mean": mean, "weights": weights}
+        self._unknown_state = {"mean": vote.mean_, "weights": vote.weights_}
         mahalanobis = SharedCovariance(self._standardised(F), y_index)
         rows = np.arange(len(y_index))
         decision = -vote.loo_decision_[rows, y_index]

@@ -7,7 +7,7 @@ from scipy.optimize import minimize, minimize_scalar
 from scipy.special import log_softmax
 from sklearn.base import BaseEstimator, ClassifierMixin
 
-from ..templates import weighted_templates
+from ..templates import leave_one_out_factor, weighted_templates
 from ._ridge import DEFAULT_ALPHAS, loo_ridge
 
 __all__ = [
@@ -142,19 +142,17 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         return coef, intercept, loo
 
     def _templates(self, F, y):
-        self.mean_, self.weights_ = _view_weights(F, self.view_slices)
         G = (F - self.mean_) * self.weights_
-        counts = np.bincount(y, minlength=self.n_classes_).astype(np.float64)
         templates = weighted_templates(G, y, self.n_classes_)  # eq. 9
         loo = _squared_distances(G, templates)
-        own = counts[y]
         rows = np.arange(len(y))
         # Without motion i its class mean moves away from it: x - m' equals
         # n / (n - 1) (x - m); a class of one motion has no template left.
-        with np.errstate(divide="ignore"):
-            loo[rows, y] = np.where(
-                own > 1, loo[rows, y] * (own / np.maximum(own - 1, 1)) ** 2, np.inf
-            )
+        factor = leave_one_out_factor(y, self.n_classes_)
+        alone = np.isinf(factor)
+        loo[rows, y] = np.where(
+            alone, np.inf, loo[rows, y] * np.where(alone, 1.0, factor) ** 2
+        )
         return templates, loo
 
     def fit(self, F, y):
@@ -166,6 +164,9 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         # Motions whose class has another motion: the only ones with a
         # meaningful held-out decision.
         held = np.bincount(y, minlength=self.n_classes_)[y] > 1
+        # Every view weighed the same (templates, unknown-ness): centred,
+        # each view scaled to the same mean squared norm.
+        self.mean_, self.weights_ = _view_weights(F, self.view_slices)
         self.temperatures_ = {}
         loo_parts = []
         if "ridge" in self.experts:

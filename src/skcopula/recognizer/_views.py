@@ -22,7 +22,7 @@ import numpy as np
 from .._resampling import LinearResampling
 from .._segments import segment_bounds, with_velocity
 from .._sequences import mark_time_major
-from ..marginals import quantile_levels
+from ..marginals import quantile_levels, quantiles_validated
 from ..preprocessing import low_pass
 from ._serial import _rank_autocorrelation, _serial_ranks
 
@@ -91,22 +91,6 @@ class ViewBatch:
         return self.shared("velocity", lambda: with_velocity(self.positions))
 
 
-def _quantiles(V, n_quantiles):
-    """:func:`~skcopula.marginals.marginal_quantiles` of equal-length motions.
-
-    The same linear interpolation between order statistics, from one sort of
-    every channel (faster than :func:`numpy.quantile`'s partitions for
-    several quantiles at once); shape ``(n, m, n_quantiles)``.
-    """
-    S = np.sort(V, axis=1)
-    position = quantile_levels(n_quantiles) * (V.shape[1] - 1)
-    low = np.floor(position).astype(np.intp)
-    high = np.minimum(low + 1, V.shape[1] - 1)
-    frac = (position - low)[None, :, None]
-    q = S[:, low] * (1.0 - frac) + S[:, high] * frac
-    return q.transpose(0, 2, 1)
-
-
 def _quantile_names(channels, n_quantiles, tag=""):
     percents = [f"q{100 * p:g}" for p in quantile_levels(n_quantiles)]
     return [f"{p}[{c}]{tag}" for c in channels for p in percents]
@@ -171,7 +155,9 @@ def _segment_quantiles(V):
         bounds = segment_bounds(V.shape[1], level)
         for s in range(level):
             seg = V[:, bounds[s] : bounds[s + 1]]
-            out.append(_quantiles(seg, N_SEGMENT_QUANTILES).reshape(len(V), -1))
+            out.append(
+                quantiles_validated(seg, N_SEGMENT_QUANTILES).reshape(len(V), -1)
+            )
     return np.concatenate(out, axis=1)
 
 
@@ -228,7 +214,7 @@ VIEW_TABLE = {
         width=lambda views, m: len(views.serial_lags_) * 2 * m,
     ),
     "quantiles": View(
-        features=lambda batch: _quantiles(batch.velocity, N_QUANTILES).reshape(
+        features=lambda batch: quantiles_validated(batch.velocity, N_QUANTILES).reshape(
             batch.n_motions, -1
         ),
         names=lambda views, channels: _quantile_names(
@@ -244,7 +230,7 @@ VIEW_TABLE = {
         groups=_segment_groups,
     ),
     "increments": View(
-        features=lambda batch: _quantiles(
+        features=lambda batch: quantiles_validated(
             _increments(batch.positions), N_QUANTILES
         ).reshape(batch.n_motions, -1),
         names=_increment_names,
