@@ -18,7 +18,8 @@ shared machine move CPU time less than the wall clock) and their ratio
 * ``predict``: ``predict`` and ``decision_function`` of the other motions;
 * ``views``: their feature table (the fitted pipeline's ``"views"`` step);
 * ``midranks``: the centred mid-ranks of their positions and velocities at
-  the "autocorrelation" view's length (``dependence._centred_midranks``).
+  the "autocorrelation" view's length (``_ranks.centred_midranks``, before
+  it ``dependence._centred_midranks``).
 
 The last column says whether both gave the same coefficients, decisions,
 predictions, feature table and mid-ranks, bit for bit. BLAS runs on one
@@ -87,7 +88,11 @@ def steps(package, X, y, X_train, y_train, X_test):
     def module(name):
         return importlib.import_module(f"{package.__name__}.{name}")
 
-    recognizer, dependence = module("recognizer"), module("dependence")
+    recognizer = module("recognizer")
+    try:
+        midranks = module("_ranks").centred_midranks
+    except ImportError:  # a baseline from before the rank engine's own module
+        midranks = module("dependence")._centred_midranks
     model = recognizer.CopulaRecognizer().fit(X_train, y_train)
     motions = module("_sequences").validate_motions(model, X_test, reset=False)
     V = serial_input(module("preprocessing"), model, motions)
@@ -96,7 +101,7 @@ def steps(package, X, y, X_train, y_train, X_test):
         "fit all": lambda: recognizer.CopulaRecognizer().fit(X, y),
         "predict": lambda: (model.predict(X_test), model.decision_function(X_test)),
         "views": lambda: model.pipeline_["views"].transform(motions),
-        "midranks": lambda: dependence._centred_midranks(V),
+        "midranks": lambda: midranks(V),
     }
 
 

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from scipy.stats import kendalltau, rankdata, spearmanr
 
-from skcopula import dependence
+from skcopula import _ranks
 from skcopula.dependence import (
     MEASURES,
     blomqvist_matrix,
@@ -350,7 +350,7 @@ def test_dependence_matrix_chunks_give_the_same_result(measure, monkeypatch):
     rng = np.random.default_rng(3)
     X = rng.integers(0, 6, size=(7, 20, 4)).astype(float)
     whole = dependence_matrix(X, measure=measure)
-    monkeypatch.setattr(dependence, "_CHUNK_BYTES", 1)
+    monkeypatch.setattr(_ranks, "_CHUNK_BYTES", 1)
     np.testing.assert_array_equal(dependence_matrix(X, measure=measure), whole)
 
 
@@ -529,13 +529,13 @@ def test_centred_midranks_equal_rankdata_tied_and_untied(kind, n_frames):
         X = 1.0 + rng.integers(0, 4, size=shape) * np.finfo(float).eps
     else:  # -0.0 and 0.0 are one value
         X = rng.choice([-0.0, 0.0, 1.0, -1.0], size=shape)
-    ranks = dependence._centred_midranks(X)
+    ranks = _ranks.centred_midranks(X)
     assert ranks.shape == (7, 5, n_frames)
     assert np.array_equal(ranks, _scipy_centred_midranks(X))
     assert np.array_equal(ranks, _counted_centred_midranks(X))
     rows = np.ascontiguousarray(X.transpose(0, 2, 1)).reshape(-1, n_frames)
     assert np.array_equal(
-        dependence._centred_midranks_rows(rows), ranks.reshape(-1, n_frames)
+        _ranks.centred_midranks_rows(rows), ranks.reshape(-1, n_frames)
     )
 
 
@@ -546,11 +546,11 @@ def test_centred_midranks_chunks_change_no_rank(monkeypatch):
     X[5] = np.round(rng.normal(size=(300, 6)) * 1e3)  # and an integer motion
     expected = _scipy_centred_midranks(X)
     for budget in (1, 8 * 300, 8 * 300 * 6 * 3 + 5, 2**40):
-        monkeypatch.setattr(dependence, "_CHUNK_BYTES", budget)
-        assert np.array_equal(dependence._centred_midranks(X), expected)
+        monkeypatch.setattr(_ranks, "_CHUNK_BYTES", budget)
+        assert np.array_equal(_ranks.centred_midranks(X), expected)
         rows = np.ascontiguousarray(X.transpose(0, 2, 1)).reshape(-1, 300)
         assert np.array_equal(
-            dependence._centred_midranks_rows(rows), expected.reshape(-1, 300)
+            _ranks.centred_midranks_rows(rows), expected.reshape(-1, 300)
         )
 
 
@@ -561,23 +561,21 @@ def test_centred_midranks_equal_rankdata_on_quantised_motions(motion):
     for scale in (1.0, 0.1):
         batch = (motion * scale)[np.newaxis]
         assert np.array_equal(
-            dependence._centred_midranks(batch), _scipy_centred_midranks(batch)
+            _ranks.centred_midranks(batch), _scipy_centred_midranks(batch)
         )
 
 
 def test_centred_midranks_few_and_many_ties_take_both_paths(monkeypatch):
     """Few ties mend the ordinal ranks, many ties rank by group; both exact."""
     calls = []
-    mend = dependence._mend_ties
-    monkeypatch.setattr(
-        dependence, "_mend_ties", lambda *a: calls.append(1) or mend(*a)
-    )
+    mend = _ranks._mend_ties
+    monkeypatch.setattr(_ranks, "_mend_ties", lambda *a: calls.append(1) or mend(*a))
     rng = np.random.default_rng(5)
     few = rng.normal(size=(4, 200, 3))
     few[:, 50:60] = few[:, 50:51]  # one tie group of ten frames per channel
     many = np.round(few * 2)
     for X, mended in ((few, True), (many, False)):
         calls.clear()
-        ranks = dependence._centred_midranks(X)
+        ranks = _ranks.centred_midranks(X)
         assert np.array_equal(ranks, _scipy_centred_midranks(X))
         assert bool(calls) == mended

@@ -521,7 +521,7 @@ def _serial_reference(S, lags):
 @pytest.mark.parametrize("kind", ["tied", "untied"])
 def test_recognizer_rank_autocorrelation_equals_scipy_formula(kind, monkeypatch):
     """The serial view is the rankdata formula bit for bit, chunked or not."""
-    from skcopula import dependence
+    from skcopula import _ranks
     from skcopula.recognizer._serial import _rank_autocorrelation
 
     rng = np.random.default_rng(1)
@@ -533,7 +533,7 @@ def test_recognizer_rank_autocorrelation_equals_scipy_formula(kind, monkeypatch)
     lags = serial_lags(255)
     expected = _serial_reference(S, lags)
     assert np.array_equal(_rank_autocorrelation(S, lags), expected)
-    monkeypatch.setattr(dependence, "_CHUNK_BYTES", 1)  # one motion at a time
+    monkeypatch.setattr(_ranks, "_CHUNK_BYTES", 1)  # one motion at a time
     assert np.array_equal(_rank_autocorrelation(S, lags), expected)
     if kind == "tied":  # the still joint and its velocity have 0 at every lag
         assert np.all(expected[3].reshape(len(lags), 10)[:, [2, 7]] == 0.0)

@@ -52,6 +52,7 @@ LAYERS = (
         2,
         "plain maths",
         (
+            "_ranks",
             "dependence",
             "marginals",
             "_segments",
@@ -61,12 +62,13 @@ LAYERS = (
             "_covariance",
             "metrics",
         ),
-        "the measures (eq. 5-8, Kendall, Gini, Blomqvist, lagged Spearman) and "
-        "the one constant-channel rule; marginal quantiles; segments, velocity "
-        "and time channels, the block machinery; linear re-sampling of many "
-        "motions at once; the t-norm (eq. 10), eq. 11, "
-        "the SPD geometry and the one metric table; templates (eq. 9, Frechet), "
-        "closed-form leave-one-out distances, nearest-template labels; class "
+        "centred mid-ranks and the one constant-channel rule (`_ranks`); the "
+        "measures (eq. 5-8, Kendall, Gini, Blomqvist, lagged Spearman); "
+        "marginal quantiles; segments, velocity and time channels, the block "
+        "machinery; linear re-sampling of many motions at once (`_resampling`); "
+        "the t-norm (eq. 10), eq. 11, the SPD geometry and the one metric "
+        "table; templates (eq. 9, Frechet), the closed-form leave-one-out "
+        "factor and distances, nearest-template labels; class "
         "locations of held-out scores, the Ledoit-Wolf weight and one shrunk "
         "covariance shared by the classes (`SharedCovariance`); the metrics "
         "(`metrics._recognition`: recognition and open-set scores of motions and "

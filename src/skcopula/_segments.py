@@ -119,13 +119,15 @@ def split_segments(motions, n_segments):
     ]
 
 
-def with_velocity(motions):
+def with_velocity(motions, *, channel_major=False):
     """Append the first differences of every channel as more channels.
 
     A motion ``x`` of ``T`` frames becomes ``[x[1:], x[1:] - x[:-1]]`` of
     ``T - 1`` frames and ``2 m`` channels: frame ``t`` holds the positions at
     ``t`` and the velocities that led to them (``np.diff``). Motions of
-    fewer than three frames are refused.
+    fewer than three frames are refused. With ``channel_major`` (a 3-D
+    array only) the result is ``(n, 2 m, T - 1)``, built in one pass (the
+    rows a ranking of every channel reads), with the same values.
 
     Examples
     --------
@@ -133,6 +135,8 @@ def with_velocity(motions):
     >>> from skcopula._segments import with_velocity
     >>> with_velocity(np.array([[[0.0], [1.0], [3.0]]]))[0].tolist()
     [[1.0, 1.0], [3.0, 2.0]]
+    >>> with_velocity(np.array([[[0.0], [1.0], [3.0]]]), channel_major=True)[0].tolist()
+    [[1.0, 3.0], [1.0, 2.0]]
     """
     shortest = int(motion_lengths(motions).min())
     if shortest < 3:
@@ -140,6 +144,14 @@ def with_velocity(motions):
             "velocity=True needs motions of at least 3 frames (two first "
             f"differences); the shortest motion has {shortest}."
         )
+    if channel_major:
+        St = np.asarray(motions).transpose(0, 2, 1)
+        n, m, T = St.shape
+        rows = np.empty((n, 2 * m, T - 1))
+        rows[:, :m] = St[:, :, 1:]
+        # the subtraction of np.diff, so the same values bit for bit
+        np.subtract(St[:, :, 1:], St[:, :, :-1], out=rows[:, m:])
+        return rows
     if isinstance(motions, np.ndarray):
         return np.concatenate([motions[:, 1:], np.diff(motions, axis=1)], axis=2)
     return [np.column_stack([m[1:], np.diff(m, axis=0)]) for m in motions]

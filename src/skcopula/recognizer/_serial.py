@@ -6,7 +6,8 @@ the ``"dependence"`` view's Spearman matrices from the same ranks.
 
 import numpy as np
 
-from ..dependence import _centred_midranks_rows, _chunks, _normalised_gram
+from .._ranks import centred_midranks_rows, chunks, normalised_gram
+from .._segments import with_velocity
 
 __all__ = ["SERIAL_MAX_POINTS", "serial_lags"]
 
@@ -41,26 +42,11 @@ def _serial_points(lengths, n_points):
     return int(np.clip(median, n_points, max(n_points, SERIAL_MAX_POINTS)))
 
 
-def _velocity_rows(S):
-    """Channel-major positions and first differences, ``(n, 2 m, T - 1)``.
-
-    The rows :func:`_velocity` would give after a transpose, built in one
-    pass: ``S[:, 1:]`` and ``S[:, 1:] - S[:, :-1]`` (the subtraction of
-    :func:`numpy.diff`, so the same values bit for bit).
-    """
-    St = S.transpose(0, 2, 1)
-    n, m, T = St.shape
-    rows = np.empty((n, 2 * m, T - 1))
-    rows[:, :m] = St[:, :, 1:]
-    np.subtract(St[:, :, 1:], St[:, :, :-1], out=rows[:, m:])
-    return rows
-
-
 def _serial_ranks(S, lags, spearman=False):
     """Serial rank correlations of positions and velocities, from one ranking.
 
     ``S`` are re-sampled motions ``(n, T, m)``; the channels are their
-    positions and velocities (:func:`_velocity`) over the last ``T - 1``
+    positions and velocities (:func:`~skcopula._segments.with_velocity`) over the last ``T - 1``
     frames, ranked once per channel a cache-sized chunk of motions at a
     time. Returns the features of :func:`_rank_autocorrelation` and, with
     ``spearman``, the Spearman matrices ``(n, 2 m + 1, 2 m + 1)`` of the
@@ -74,8 +60,10 @@ def _serial_ranks(S, lags, spearman=False):
     out = np.empty((n, 2 * m, len(lags)))
     gram = np.empty((n, 2 * m + 1, 2 * m + 1)) if spearman else None
     time = np.arange(frames) - (frames - 1) / 2  # the time channel's ranks
-    for part in _chunks(n, 8 * 2 * m * frames):
-        c = _centred_midranks_rows(_velocity_rows(S[part]).reshape(-1, frames))
+    for part in chunks(n, 8 * 2 * m * frames):
+        c = centred_midranks_rows(
+            with_velocity(S[part], channel_major=True).reshape(-1, frames)
+        )
         if lags:
             block = out[part].reshape(-1, len(lags))
             for j, d in enumerate(lags):  # a dot product per row (matmul's loop)
@@ -90,7 +78,7 @@ def _serial_ranks(S, lags, spearman=False):
             g[:, : 2 * m, -1] = g[:, -1, : 2 * m] = c @ time
             g[:, -1, -1] = time @ time
     if spearman:
-        gram = _normalised_gram(gram, np.einsum("nii->ni", gram))
+        gram = normalised_gram(gram, np.einsum("nii->ni", gram))
     return out.transpose(0, 2, 1).reshape(n, -1), gram
 
 
@@ -98,7 +86,7 @@ def _rank_autocorrelation(S, lags):
     """Serial rank correlation of every channel and velocity at every lag.
 
     ``S`` are re-sampled motions ``(n, T, m)``; the channels are their
-    positions and velocities (:func:`_velocity`) over the last ``T - 1``
+    positions and velocities (:func:`~skcopula._segments.with_velocity`) over the last ``T - 1``
     frames. With ``c`` the centred mid-ranks of a channel over the whole
     motion, ``r_d = sum_t c[t] c[t + d] / sum_t c[t]^2`` (the classic rank
     autocorrelation coefficient: one ranking per channel serves every lag,
