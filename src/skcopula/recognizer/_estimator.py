@@ -10,7 +10,7 @@ from sklearn.pipeline import Pipeline
 from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
-from .._compat import shown
+from .._compat import Interval, _fit_context
 from .._covariance import SharedCovariance, class_locations
 from .._persistence import VersionedPickleMixin
 from .._sequences import (
@@ -35,16 +35,10 @@ class CopulaRecognizer(
 
     Raw motions of any length go in. Each is re-sampled to ``n_points``
     frames (linear interpolation, after an optional low-pass filter) and
-    described by six views (see the module documentation): rank
-    correlations of channels, velocities and time (``"dependence"``),
-    lead-lag rank correlations (``"lagged"``), rank autocorrelations at
-    lags of 1, 2, 4, ... frames (``"autocorrelation"``, on the motions
-    re-sampled to their median training length instead, between
-    ``n_points`` and 256 frames), marginal quantiles of channels
-    and velocities over the whole motion (``"quantiles"``) and per half and
-    quarter (``"segments"``), and quantiles of increments at three time
-    scales (``"increments"``). Two experts judge the features by default
-    (``"ridge"``, ``"template"``), a third (``"trees"``) on request:
+    described by the ``views``, each a piece of its copula or of its
+    marginals (:data:`skcopula.recognizer.VIEW_TABLE`; the module
+    documentation describes each). Two experts judge the feature table by
+    default (``"ridge"``, ``"template"``), a third (``"trees"``) on request:
 
     * ``"ridge"``: every view trains a ridge classifier whose penalty is
       chosen among ``alphas`` by its closed-form leave-one-out error
@@ -52,29 +46,22 @@ class CopulaRecognizer(
     * ``"template"``: one template per class, the mean of its training
       motions' features (every view weighted to the same mean squared norm),
       and minus the squared distance to it, as the paper's nearest template.
-    * ``"trees"``: 200 extremely randomised trees on the whole feature
-      table (a tenth of the features tried at every split, entropy, as
-      QUANT; bootstrap samples), the logarithm of their vote shares; its
-      capacity grows with the number of training motions, where the linear
-      experts saturate. Beside a linear expert it joins only when every
-      class has at least 5 training motions. It is not a default: it
-      raised the default-split panel mean by 3.4 points but the cost at
-      the paper's 1/10 protocol from about 0.2 to 0.95 of MiniRocket's
-      (``docs/recognizer.md``).
+    * ``"trees"``: extremely randomised trees on the whole feature table
+      (QUANT's settings, bootstrap samples), the logarithm of their vote
+      shares; its capacity grows with the number of training motions, where
+      the linear experts saturate. Beside a linear expert it joins only when
+      every class has at least 5 training motions (its cost and gain:
+      ``docs/recognizer.md``).
 
     Each linear expert's decision is divided by a temperature fitted on its
     own leave-one-out decisions of the training motions, and their mean (a
     log-linear pool) is the linear part: an expert that held out badly gets
-    a large temperature and little say, so it leans on the templates with
-    two motions per class and on the ridge votes with more. The linear part
-    and the trees' votes are then summed with the weights of least log-loss
-    on the held-out decisions (the linear part's leave-one-out, the trees'
-    out-of-bag votes): ``pool_weights_``.
-    The defaults were chosen once on a panel of seven public recording sets
-    (``docs/recognizer.md`` gives the evidence); everything that depends on
-    the data (penalties, temperatures, the resolution of the
-    autocorrelation view) is chosen in ``fit`` from the
-    training motions alone.
+    a large temperature and little say. The linear part and the trees'
+    votes are then summed with the weights of least log-loss on the
+    held-out decisions (the linear part's leave-one-out, the trees'
+    out-of-bag votes): ``pool_weights_``. Everything that depends on the
+    data (penalties, temperatures, the resolution of the autocorrelation
+    view) is chosen in ``fit`` from the training motions alone.
 
     Parameters
     ----------
@@ -89,7 +76,9 @@ class CopulaRecognizer(
         (the default) filters nothing.
     views : tuple of str, default=("dependence", "lagged", "autocorrelation", \
 "quantiles", "segments", "increments")
-        The views, distinct names among the six above.
+        The views, distinct names of
+        :data:`~skcopula.recognizer.VIEW_TABLE` (the six defaults, and any
+        view added to the table).
     experts : tuple of str, default=("ridge", "template")
         The experts pooled, distinct names among ``"ridge"``,
         ``"template"`` and ``"trees"``. Without ``"trees"``, or with a
@@ -215,6 +204,16 @@ class CopulaRecognizer(
     (1, 3)
     """
 
+    _parameter_constraints: dict = {
+        "n_points": [Interval(Integral, 5, None, closed="left")],
+        "cutoff": [Interval(Real, 0, 1, closed="neither"), None],
+        "views": [str, tuple, list],
+        "experts": [str, tuple, list],
+        "alphas": ["array-like", Interval(Real, 0, None, closed="neither")],
+        "reject_rate": [Interval(Real, 0, 1, closed="left"), None],
+        "random_state": ["random_state"],
+    }
+
     def __init__(
         self,
         *,
@@ -248,18 +247,8 @@ class CopulaRecognizer(
             )
         return names
 
-    def _check_params(self):
-        n = self.n_points
-        if not isinstance(n, Integral) or isinstance(n, bool) or n < 5:
-            raise ValueError(f"n_points must be an integer >= 5; got {shown(n)!r}.")
-        c = self.cutoff
-        if c is not None and (
-            not isinstance(c, Real) or isinstance(c, bool) or not 0.0 < c < 1.0
-        ):
-            raise ValueError(
-                "cutoff must be None or a fraction of the Nyquist frequency in "
-                f"(0, 1); got {shown(c)!r}."
-            )
+    def _resolved(self):
+        """The views, experts and penalties, checked beyond their types."""
         views = self._names(self.views, VIEW_TABLE, "views")
         experts = self._names(self.experts, EXPERTS, "experts")
         try:
@@ -271,25 +260,9 @@ class CopulaRecognizer(
                 f"alphas must be a non-empty sequence of positive numbers; got "
                 f"{self.alphas!r}."
             )
-        r = self.reject_rate
-        if r is not None and (
-            not isinstance(r, Real) or isinstance(r, bool) or not 0.0 <= r < 1.0
-        ):
-            raise ValueError(
-                f"reject_rate must be None or in [0, 1); got {shown(r)!r}."
-            )
-        rs = self.random_state
-        if not (
-            rs is None
-            or isinstance(rs, np.random.RandomState)
-            or (isinstance(rs, Integral) and not isinstance(rs, bool) and rs >= 0)
-        ):
-            raise ValueError(
-                "random_state must be None, a non-negative int or a "
-                f"numpy.random.RandomState; got {shown(rs)!r}."
-            )
         return views, experts, tuple(alphas.tolist())
 
+    @_fit_context(prefer_skip_nested_validation=True)
     def fit(self, X, y):
         """Fit the views and the pooled experts on training motions.
 
@@ -307,7 +280,7 @@ class CopulaRecognizer(
         -------
         self : CopulaRecognizer
         """
-        views, experts, alphas = self._check_params()
+        views, experts, alphas = self._resolved()
         # A refit keeps nothing of the previous one (open_set_, the unknown
         # score's state ...), whatever reject_rate was then.
         for name in [n for n in vars(self) if n.endswith("_") or n == "_unknown_state"]:
