@@ -817,3 +817,32 @@ def test_architecture_layer_table_is_the_one_table():
         for number, name, modules, owns in rows
     ]
     assert documented == [tuple(layer) for layer in LAYERS]
+
+
+def test_architecture_view_example_adds_a_view_in_one_entry(capsys):
+    """The architecture page's new view is one VIEW_TABLE entry: the
+    recogniser accepts its name, and its columns are the channel ranges of
+    the re-sampled motions, divided by their spread in training."""
+    import numpy as np
+
+    from skcopula.recognizer import VIEW_TABLE
+
+    text = (DOCS / "architecture.md").read_text(encoding="utf-8")
+    section = text.split("**A view of the recogniser**", 1)[1]
+    (python,) = re.findall(r"```python\n(.*?)```", section, re.DOTALL)[:1]
+    namespace = {}
+    try:
+        exec(compile(python, "architecture.md", "exec"), namespace)
+        model, data = namespace["model"], namespace["data"]
+        assert "['range[ch19]' 'range[ch20]']" in capsys.readouterr().out
+        views = model.pipeline_["views"]
+        columns = views.view_slices_[1]
+        Z = views.resampler_.transform(data.data)
+        ranges = Z.max(axis=1) - Z.min(axis=1)
+        np.testing.assert_allclose(views.scale_[columns], ranges.std(axis=0))
+        F = views.transform(data.data)
+        np.testing.assert_allclose(F[:, columns], ranges / ranges.std(axis=0))
+        assert model.score(data.data, data.target) > 0.5
+    finally:
+        VIEW_TABLE.pop("range", None)
+    assert "range" not in VIEW_TABLE

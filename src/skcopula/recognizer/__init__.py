@@ -74,7 +74,14 @@ from ._views import (
     ViewBatch,
 )
 
-__all__ = ["CopulaRecognizer", "loo_ridge", "serial_lags"]
+__all__ = [
+    "VIEW_TABLE",
+    "VIEWS",
+    "CopulaRecognizer",
+    "View",
+    "loo_ridge",
+    "serial_lags",
+]
 
 # Models pickled before the recogniser became a package name these classes
 # at their old path, skcopula.recognizer._CopulaViews and _PooledVote.

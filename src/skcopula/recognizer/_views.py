@@ -40,7 +40,30 @@ N_SEGMENT_QUANTILES = 3
 
 
 class View(NamedTuple):
-    """One view of the recogniser: its features, their names, their count."""
+    """One view of the recogniser: its features, their names, their count.
+
+    An entry of :data:`VIEW_TABLE`. ``views`` below is the fitted views
+    transformer: its ``n_points``, ``n_features_in_`` and fitted
+    ``serial_points_``, ``serial_lags_``, ``dependence_`` and ``lagged_``.
+
+    Attributes
+    ----------
+    features : callable
+        ``features(batch)``: the view's columns ``(batch.n_motions, width)``
+        of one batch of validated motions, a :class:`ViewBatch` (its
+        ``positions`` at ``n_points`` frames, ``velocity``,
+        ``resampled(n_points)``, and ``views``).
+    names : callable
+        ``names(views, channels)``: the names of the columns, from the
+        channel names.
+    width : callable
+        ``width(views, m)``: the number of columns for ``m`` channels.
+    groups : callable or None, default=None
+        ``groups(views, m)``: column indices within the view, one row per
+        group; every group is divided by its spread in training (the
+        quantiles of one channel share its spread). None leaves the columns
+        as they are (rank correlations, on one scale already).
+    """
 
     features: Callable
     names: Callable
@@ -196,7 +219,8 @@ def _increment_names(views, channels):
     )
 
 
-#: Every view: name -> :class:`View`. One entry adds a view.
+#: Every view of the recogniser: name -> :class:`View`. One entry adds a
+#: view, which ``CopulaRecognizer(views=...)`` then accepts by its name.
 VIEW_TABLE = {
     "dependence": View(
         features=_dependence,
