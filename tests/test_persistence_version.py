@@ -150,3 +150,34 @@ def test_skops_file_of_another_version_warns(tmp_path, monkeypatch):
     untrusted = sio.get_untrusted_types(file=path)
     with pytest.warns(InconsistentVersionWarning, match="from version 0.0.1 when"):
         sio.load(path, trusted=untrusted)
+
+
+def test_recognizer_pickled_before_the_package_split_loads_and_predicts_the_same():
+    """A CopulaRecognizer pickled by 0.2.0, when the recogniser was one module
+    (its views and vote at skcopula.recognizer._CopulaViews / _PooledVote),
+    loads and gives the decisions, unknown scores and labels it gave then."""
+    from pathlib import Path
+
+    from skcopula.recognizer import CopulaRecognizer
+
+    data = Path(__file__).parent / "data"
+    expected = np.load(data / "recognizer-0.2.0.npz")
+    rng = np.random.default_rng(7)  # the motions the model was fitted on
+    t = np.linspace(0, 1, 24)[:, None]
+    X = [
+        np.sin(2 * np.pi * (k + 1) * t + [0.0, 1.0]) + 0.1 * rng.normal(size=(24, 2))
+        for k in range(3)
+        for _ in range(5)
+    ]
+    raw = (data / "recognizer-0.2.0.pkl").read_bytes()
+    # the old paths: the module skcopula.recognizer, no submodule
+    assert b"_CopulaViews" in raw and b"_PooledVote" in raw
+    assert b"_transformer" not in raw and b"_pool" not in raw
+    with warnings.catch_warnings():
+        if skcopula.__version__ != str(expected["version"]):
+            warnings.simplefilter("ignore", InconsistentVersionWarning)
+        model = pickle.loads(raw)
+    assert isinstance(model, CopulaRecognizer)
+    assert np.array_equal(model.decision_function(X), expected["decision"])
+    assert np.array_equal(model.unknown_score(X), expected["unknown"])
+    assert np.array_equal(model.predict(X).astype(str), expected["predict"])
