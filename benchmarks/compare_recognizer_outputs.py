@@ -68,10 +68,10 @@ def _subsample(X, y, n_max):
 def outputs():
     """``{"set/model/output": array}`` of the package on the path."""
     out = {}
-    for name in PANEL:
-        data = load(name)
+    present = {name: load(name) for name in PANEL}
+    print("absent:", [name for name, data in present.items() if data is None])
+    for name, data in present.items():
         if data is None:
-            print(f"{name}: absent")
             continue
         X, y = _subsample(
             data[0], np.asarray(data[1]).astype(str), MAX_MOTIONS.get(name)

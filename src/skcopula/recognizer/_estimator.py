@@ -10,7 +10,7 @@ from sklearn.pipeline import Pipeline
 from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
-from .._compat import Interval, _fit_context
+from .._compat import Interval, MotionInputMixin, _fit_context, shown
 from .._covariance import SharedCovariance, class_locations
 from .._persistence import VersionedPickleMixin
 from .._sequences import (
@@ -29,7 +29,7 @@ __all__ = ["CopulaRecognizer"]
 
 
 class CopulaRecognizer(
-    VersionedPickleMixin, OpenSetMixin, ClassifierMixin, BaseEstimator
+    VersionedPickleMixin, OpenSetMixin, MotionInputMixin, ClassifierMixin, BaseEstimator
 ):
     """Recommended hand-motion recogniser: copula views, ridge votes and templates.
 
@@ -210,7 +210,8 @@ class CopulaRecognizer(
         "views": [str, tuple, list],
         "experts": [str, tuple, list],
         "alphas": ["array-like", Interval(Real, 0, None, closed="neither")],
-        "reject_rate": [Interval(Real, 0, 1, closed="left"), None],
+        # the range in _resolved: a grid's np.float64 is printed as a number
+        "reject_rate": [Real, None],
         "random_state": ["random_state"],
     }
 
@@ -248,7 +249,7 @@ class CopulaRecognizer(
         return names
 
     def _resolved(self):
-        """The views, experts and penalties, checked beyond their types."""
+        """The views, experts and penalties (and the rejection rate's range)."""
         views = self._names(self.views, VIEW_TABLE, "views")
         experts = self._names(self.experts, EXPERTS, "experts")
         try:
@@ -259,6 +260,11 @@ class CopulaRecognizer(
             raise ValueError(
                 f"alphas must be a non-empty sequence of positive numbers; got "
                 f"{self.alphas!r}."
+            )
+        r = self.reject_rate
+        if r is not None and (isinstance(r, bool) or not 0.0 <= r < 1.0):
+            raise ValueError(
+                f"reject_rate must be None or in [0, 1); got {shown(r)!r}."
             )
         return views, experts, tuple(alphas.tolist())
 
@@ -343,7 +349,7 @@ class CopulaRecognizer(
         Parameters
         ----------
         X : collection of motions
-            Training motions.
+            Training motions; a copy of this model is fitted on them.
         y : array-like of shape (n_motions,)
             Their labels.
         sample_weight : None
@@ -352,10 +358,9 @@ class CopulaRecognizer(
         Returns
         -------
         scores : ndarray of shape (n_motions,)
+            Minus the held-out pooled decision for the own class.
         """
-        if sample_weight is not None:
-            raise ValueError("CopulaRecognizer does not support sample_weight.")
-        model = clone(self).set_params(reject_rate=None).fit(X, y)
+        model = self._copy_fitted_on(X, y, sample_weight)
         vote = model.pipeline_[-1]
         y_index = np.searchsorted(model.classes_, np.asarray(y))
         scores = -vote.loo_decision_[np.arange(len(y_index)), y_index]
@@ -459,12 +464,6 @@ class CopulaRecognizer(
         check_is_fitted(self, "open_set_")
         return self.open_set_.unknown_score(X)
 
-    def __sklearn_tags__(self):
-        tags = super().__sklearn_tags__()
-        tags.input_tags.two_d_array = False
-        tags.input_tags.three_d_array = True
-        return tags
-
     # ------------------------------------------------------------------
     # Unknown-ness (open-set rejection)
 
@@ -486,7 +485,8 @@ class CopulaRecognizer(
         Parameters
         ----------
         X : collection of motions
-            Training motions.
+            The training motions of this fitted model, or others (for which
+            a copy is fitted).
         y : array-like of shape (n_motions,)
             Their labels.
         sample_weight : None
@@ -495,17 +495,22 @@ class CopulaRecognizer(
         Returns
         -------
         scores : ndarray of shape (n_motions,)
+            The held-out unknown score to the own class.
         """
-        if sample_weight is not None:
-            raise ValueError("CopulaRecognizer does not support sample_weight.")
         y = np.asarray(y)
         model, F = self, None
-        if hasattr(self, "pipeline_"):
+        if sample_weight is None and hasattr(self, "pipeline_"):
             F = self.pipeline_[:-1].transform(validate_motions(self, X, reset=False))
         if F is None or not self._trained_on(F, y):
-            model = clone(self).set_params(reject_rate=None).fit(X, y)
+            model = self._copy_fitted_on(X, y, sample_weight)
             F = model.pipeline_[:-1].transform(validate_motions(model, X, reset=False))
         return model._fit_unknown(F, y)
+
+    def _copy_fitted_on(self, X, y, sample_weight):
+        """A copy of this model without rejection, fitted on ``(X, y)``."""
+        if sample_weight is not None:
+            raise ValueError("CopulaRecognizer does not support sample_weight.")
+        return clone(self).set_params(reject_rate=None).fit(X, y)
 
     def _trained_on(self, F, y):
         """Whether this model was fitted on the motions of features ``F``, ``y``.
