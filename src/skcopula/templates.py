@@ -112,51 +112,6 @@ def class_templates(
     return out
 
 
-def leave_one_out_factor(y_encoded, n_classes, sample_weight=None):
-    """How much farther every motion is from its class mean rebuilt without it.
-
-    The weighted mean of a class without motion ``i`` is
-    ``(W P - w_i x_i) / (W - w_i)`` (``W`` the class's total weight, ``P``
-    its mean), so ``x_i`` minus it is ``W / (W - w_i)`` times ``x_i - P``:
-    with unit weights the factor ``n / (n - 1)`` of a class of ``n``
-    motions. Every closed-form leave-one-out distance to an arithmetic
-    template is that factor times the distance to the template (its square
-    for a squared distance).
-
-    Parameters
-    ----------
-    y_encoded : ndarray of shape (n_motions,)
-        Class index of every motion.
-    n_classes : int
-        Number of classes.
-    sample_weight : ndarray of shape (n_motions,), default=None
-        Weights of the templates; None weighs all equally.
-
-    Returns
-    -------
-    factor : ndarray of shape (n_motions,)
-        ``W / (W - w_i)``; ``inf`` for a motion that is the only one of
-        positive weight in its class (there is no template without it).
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from skcopula.templates import leave_one_out_factor
-    >>> leave_one_out_factor(np.array([0, 0, 0, 1]), 2)
-    array([1.5, 1.5, 1.5, inf])
-    """
-    y_encoded = np.asarray(y_encoded)
-    weights = (
-        np.ones(len(y_encoded))
-        if sample_weight is None
-        else np.asarray(sample_weight, dtype=np.float64)
-    )
-    totals = np.bincount(y_encoded, weights=weights, minlength=n_classes)[y_encoded]
-    rest = totals - weights
-    alone = rest <= 1e-12 * totals
-    return np.where(alone, np.inf, totals / np.where(alone, 1.0, rest))
-
-
 def leave_one_out_distances(
     values, y_encoded, n_classes, sample_weight=None, *, metric, t, block_weights
 ):
@@ -226,6 +181,51 @@ def leave_one_out_distances(
             0, 0
         ]
     return out
+
+
+def leave_one_out_factor(y_encoded, n_classes, sample_weight=None):
+    """How much farther every motion is from its class mean rebuilt without it.
+
+    The weighted mean of a class without motion ``i`` is
+    ``(W P - w_i x_i) / (W - w_i)`` (``W`` the class's total weight, ``P``
+    its mean), so ``x_i`` minus it is ``W / (W - w_i)`` times ``x_i - P``:
+    with unit weights the factor ``n / (n - 1)`` of a class of ``n``
+    motions. Every closed-form leave-one-out distance to an arithmetic
+    template is that factor times the distance to the template (its square
+    for a squared distance).
+
+    Parameters
+    ----------
+    y_encoded : ndarray of shape (n_motions,)
+        Class index of every motion.
+    n_classes : int
+        Number of classes.
+    sample_weight : ndarray of shape (n_motions,), default=None
+        Weights of the templates; None weighs all equally.
+
+    Returns
+    -------
+    factor : ndarray of shape (n_motions,)
+        ``W / (W - w_i)``; ``inf`` for a motion that is the only one of
+        positive weight in its class (there is no template without it).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.templates import leave_one_out_factor
+    >>> leave_one_out_factor(np.array([0, 0, 0, 1]), 2)
+    array([1.5, 1.5, 1.5, inf])
+    """
+    y_encoded = np.asarray(y_encoded)
+    weights = (
+        np.ones(len(y_encoded))
+        if sample_weight is None
+        else np.asarray(sample_weight, dtype=np.float64)
+    )
+    totals = np.bincount(y_encoded, weights=weights, minlength=n_classes)[y_encoded]
+    rest = totals - weights
+    alone = rest <= 1e-12 * totals
+    return np.where(alone, np.inf, totals / np.where(alone, 1.0, rest))
 
 
 def pyramid_weights(pyramid, level_weights=None, n_measures=1):
