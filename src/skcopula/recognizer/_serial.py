@@ -46,11 +46,12 @@ def _serial_ranks(S, lags, spearman=False):
     """Serial rank correlations of positions and velocities, from one ranking.
 
     ``S`` are re-sampled motions ``(n, T, m)``; the channels are their
-    positions and velocities (:func:`~skcopula._segments.with_velocity`) over the last ``T - 1``
-    frames, ranked once per channel a cache-sized chunk of motions at a
-    time. Returns the features of :func:`_rank_autocorrelation` and, with
-    ``spearman``, the Spearman matrices ``(n, 2 m + 1, 2 m + 1)`` of the
-    channels and time (the frame index, last) that
+    positions and velocities over the last ``T - 1`` frames
+    (:func:`~skcopula._segments.with_velocity`), ranked once per channel a
+    cache-sized chunk of motions at a time. Returns the features of
+    :func:`_rank_autocorrelation` and, with ``spearman``, the Spearman
+    matrices ``(n, 2 m + 1, 2 m + 1)`` of the channels and time (the frame
+    index, last) that
     ``DependenceFeatures(time_channel=True, velocity=True)`` computes from the
     same ranks (None otherwise). Every sum is of products of half-integers,
     exact in any order, so either equals its own computation bit for bit.
@@ -86,9 +87,10 @@ def _rank_autocorrelation(S, lags):
     """Serial rank correlation of every channel and velocity at every lag.
 
     ``S`` are re-sampled motions ``(n, T, m)``; the channels are their
-    positions and velocities (:func:`~skcopula._segments.with_velocity`) over the last ``T - 1``
-    frames. With ``c`` the centred mid-ranks of a channel over the whole
-    motion, ``r_d = sum_t c[t] c[t + d] / sum_t c[t]^2`` (the classic rank
+    positions and velocities over the last ``T - 1`` frames
+    (:func:`~skcopula._segments.with_velocity`). With ``c`` the centred
+    mid-ranks of a channel over the whole motion,
+    ``r_d = sum_t c[t] c[t + d] / sum_t c[t]^2`` (the classic rank
     autocorrelation coefficient: one ranking per channel serves every lag,
     in frames); a constant channel has 0. Columns lag by lag, channels
     within (see :func:`_serial_ranks`).
