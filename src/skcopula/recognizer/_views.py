@@ -50,7 +50,7 @@ class View(NamedTuple):
     ----------
     features : callable
         ``features(batch)``: the view's columns ``(batch.n_motions, width)``
-        of one batch of validated motions, a :class:`ViewBatch` (its
+        of one batch of validated motions, a ``ViewBatch`` (its
         ``positions`` at ``n_points`` frames, ``velocity``,
         ``resampled(n_points)``, and ``views``).
     names : callable
