@@ -59,12 +59,25 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         """Unscaled features of a batch of motions, view by view, into ``out``."""
         batch = ViewBatch(motions, self)
         for view, columns in zip(self.views, self.view_slices_, strict=True):
-            out[:, columns] = VIEW_TABLE[view].features(batch)
+            block = np.asarray(VIEW_TABLE[view].features(batch))
+            expected = (len(out), columns.stop - columns.start)
+            if block.shape != expected:
+                raise ValueError(
+                    f"view {view!r} gave features of shape {block.shape} for "
+                    f"{expected[0]} motions; its width is {expected[1]} columns."
+                )
+            out[:, columns] = block
 
     def _names(self, channels):
         names = []
-        for view in self.views:
-            names.extend(VIEW_TABLE[view].names(self, channels))
+        for view, columns in zip(self.views, self.view_slices_, strict=True):
+            named = list(VIEW_TABLE[view].names(self, channels))
+            if len(named) != columns.stop - columns.start:
+                raise ValueError(
+                    f"view {view!r} names {len(named)} columns; its width is "
+                    f"{columns.stop - columns.start}."
+                )
+            names.extend(named)
         return np.asarray(names, dtype=object)
 
     def _layout(self, m):
