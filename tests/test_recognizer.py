@@ -356,6 +356,41 @@ def test_recognizer_invalid_parameters_raise(params, match):
         CopulaRecognizer(**params).fit(X, y)
 
 
+@pytest.mark.parametrize(
+    ("view", "match"),
+    [
+        (
+            View(
+                features=lambda batch: np.zeros((batch.n_motions, 2)),
+                names=lambda views, channels: ["a", "b", "c"],
+                width=lambda views, m: 3,
+            ),
+            r"view 'bad' gave features of shape \(\d+, 2\) for \d+ motions; its "
+            r"width is 3",
+        ),
+        (
+            View(
+                features=lambda batch: np.zeros((batch.n_motions, 3)),
+                names=lambda views, channels: ["a", "b"],
+                width=lambda views, m: 3,
+            ),
+            "view 'bad' names 2 columns; its width is 3",
+        ),
+    ],
+)
+def test_recognizer_view_inconsistent_with_its_width_raises(view, match):
+    """A table entry whose features or names disagree with its width is named."""
+    from skcopula.recognizer import VIEW_TABLE
+
+    X, y = _data()
+    VIEW_TABLE["bad"] = view
+    try:
+        with pytest.raises(ValueError, match=match):
+            CopulaRecognizer(views=("quantiles", "bad")).fit(X, y)
+    finally:
+        del VIEW_TABLE["bad"]
+
+
 def test_recognizer_single_class_raises():
     """Training motions of one class are refused."""
     X, y = _data(n_classes=1)
@@ -604,38 +639,3 @@ def test_recognizer_open_set_one_pass_scores_equal_two_passes(n_classes):
     S, U = model.open_set_._scores(T)
     np.testing.assert_array_equal(S, score_matrix(inner, T, n_classes))
     np.testing.assert_array_equal(U, rejection_matrix(inner, T))
-
-
-@pytest.mark.parametrize(
-    ("view", "match"),
-    [
-        (
-            View(
-                features=lambda batch: np.zeros((batch.n_motions, 2)),
-                names=lambda views, channels: ["a", "b", "c"],
-                width=lambda views, m: 3,
-            ),
-            r"view 'bad' gave features of shape \(\d+, 2\) for \d+ motions; its "
-            r"width is 3",
-        ),
-        (
-            View(
-                features=lambda batch: np.zeros((batch.n_motions, 3)),
-                names=lambda views, channels: ["a", "b"],
-                width=lambda views, m: 3,
-            ),
-            "view 'bad' names 2 columns; its width is 3",
-        ),
-    ],
-)
-def test_recognizer_view_inconsistent_with_its_width_raises(view, match):
-    """A table entry whose features or names disagree with its width is named."""
-    from skcopula.recognizer import VIEW_TABLE
-
-    X, y = _data()
-    VIEW_TABLE["bad"] = view
-    try:
-        with pytest.raises(ValueError, match=match):
-            CopulaRecognizer(views=("quantiles", "bad")).fit(X, y)
-    finally:
-        del VIEW_TABLE["bad"]
