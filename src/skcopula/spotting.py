@@ -169,14 +169,14 @@ class MotionSpotter(BaseEstimator):
         ``activity_segments`` parts, a part's activity is the mean over the
         channels of its range (in units of the channel's standard deviation
         over the training motions), and each of the least active half of the
-        parts must reach the class's median activity of the same rank times
-        a ratio, the ``activity_rate / n_parts`` quantile of these ratios over
-        all the training motions, whole and shifted by ``stride / 2`` of
-        their length (the misalignment of the nearest window, the frames
-        outside the motion held). Idle time
-        and windows half on a motion are "little motion" where every part of
-        a motion moves. The rate is met on the training motions; on new
-        motions the rejections are more (see the user guide).
+        parts (``h`` of them) must reach the class's median activity of the
+        same rank times a ratio, the ``activity_rate / h`` quantile of these
+        ratios over all the training motions, whole and shifted by ``stride /
+        2`` of their length (the misalignment of the nearest window, the
+        frames outside the motion held). Idle time and windows half on a
+        motion are "little motion" where every part of a motion moves. The
+        rate is met on the training motions; on new motions the rejections
+        can be more (see the user guide).
     activity_segments : int, default=6
         Parts of a window for the activity gate (at most the shortest
         training motion over five, so that every part has five frames).
