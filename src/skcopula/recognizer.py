@@ -837,37 +837,42 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
             self.intercept_ = np.zeros(self.n_classes_)
 
     def _linear_decision(self, F):
-        """The ridge and template experts' pooled decision (before weighting)."""
+        """The ridge and template experts' pooled decision (before weighting).
+
+        Row by row: every product is an ``einsum`` (a sum over the features
+        of one row at a time), not a matrix product, whose rounding depends
+        on the number of rows; so a motion's decision is the one it has
+        alone, bit for bit, in a batch of any size.
+        """
         parts = []
         if "ridge" in self.temperatures_:
-            ridge = F @ self.ridge_coef_.T + self.ridge_intercept_
-            parts.append(ridge / self.temperatures_["ridge"])
+            ridge = np.einsum("ij,kj->ik", F, self.ridge_coef_)
+            parts.append((ridge + self.ridge_intercept_) / self.temperatures_["ridge"])
         if "template" in self.temperatures_:
             G = (F - self.mean_) * self.weights_
-            distances = _squared_distances(G, self.templates_)
+            t = self.templates_
+            distances = (
+                np.einsum("ij,ij->i", G, G)[:, None]
+                - 2.0 * np.einsum("ij,kj->ik", G, t)
+                + np.einsum("ij,ij->i", t, t)[None, :]
+            )
+            distances = np.maximum(distances, 0.0)
             parts.append(-distances / self.temperatures_["template"])
         return sum(parts) / len(parts)
 
-    def decision_function(self, F, per_motion=False):
-        """Pooled decision; ``per_motion`` runs the linear part row by row.
+    def decision_function(self, F):
+        """Pooled decision; a motion's is the one it has alone, bit for bit.
 
-        The trees' votes of a motion do not depend on the rows predicted
-        with it (every tree's leaf values are summed tree by tree, row by
-        row), so they run a batch at a time; the matrix products of the
-        linear part round by their number of rows, so ``per_motion`` gives
-        every motion the decision it has alone, bit for bit.
+        The linear part is computed row by row (:meth:`_linear_decision`);
+        the trees' votes of a motion do not depend on the rows predicted
+        with it either (every tree's leaf values are summed tree by tree,
+        row by row).
         """
         F = np.asarray(F)
         decision = 0.0
         weight = self.pool_weights_.get("linear", 0.0)
         if weight:
-            if per_motion:
-                linear = np.concatenate(
-                    [self._linear_decision(F[i : i + 1]) for i in range(len(F))]
-                )
-            else:
-                linear = self._linear_decision(F)
-            decision = weight * linear
+            decision = weight * self._linear_decision(F)
         if "trees" in self.pool_weights_:
             votes = self._log_votes(self.trees_.predict_proba(F))
             decision = decision + self.pool_weights_["trees"] * votes
@@ -1037,11 +1042,12 @@ class CopulaRecognizer(
     The features are computed in batches of at most 256 motions and about
     16 MiB of working memory. ``predict``, ``decision_function``,
     ``predict_proba``, ``unknown_score`` and ``unknown_distances`` run the
-    views batch by batch (and the vote motion by motion), so their extra
-    memory is about one batch's whatever the number of motions (below the
-    input's size from a few hundred motions of 300 x 21 on), and the
-    decision of a motion does not depend on the motions predicted with it,
-    bit for bit. ``fit`` holds the feature table (``n_motions x
+    views batch by batch (and the vote on the features of as many motions
+    as fit in one batch's working memory, the linear part row by row), so
+    their extra memory is about one batch's whatever the number of motions
+    (below the input's size from a few hundred motions of 300 x 21 on), and
+    the decision of a motion does not depend on the motions predicted with
+    it, bit for bit. ``fit`` holds the feature table (``n_motions x
     n_features_out`` floats). ``sample_weight`` is not supported. With two classes
     ``decision_function`` has one column (positive for ``classes_[1]``), as
     in scikit-learn.
@@ -1237,33 +1243,29 @@ class CopulaRecognizer(
         scores = -vote.loo_decision_[np.arange(len(y_index)), y_index]
         return np.where(vote.held_out_, scores, np.inf)
 
-    def _batched(self, X, score, per_motion, width=None):
-        """``score(features)`` of the motions of X, a batch at a time.
+    def _batched(self, X, score, width=None):
+        """``score(features)`` of the motions of X, a chunk at a time.
 
-        Views run on one batch of motions at a time (:func:`_batches`), so no
-        re-sampled copy of the input or feature table of all motions is held;
-        with ``per_motion`` ``score`` gets one motion's features at a time, so
-        that its value does not depend on the motions scored with it, bit for
-        bit (the rounding of a matrix product depends on its number of rows).
+        The views run on one batch of motions at a time (:func:`_batches`),
+        so no re-sampled copy of the input is held; ``score`` gets the
+        features of as many motions as fit in one batch's working memory
+        (``_BATCH_BYTES``; the trees' votes cost much less in one call than in
+        many), never the feature table of all motions at once.
         """
         check_is_fitted(self, "pipeline_")
         motions = validate_motions(self, X, reset=False)
         views = self.pipeline_["views"]
         out = np.empty((len(motions), width or len(self.classes_)))
-        for batch in views._batches(len(motions)):
-            F = views.transform(motions[batch])
-            if not per_motion:
-                out[batch] = score(F)
-                continue
-            for i in range(len(F)):
-                out[batch.start + i] = score(F[i : i + 1])[0]
+        row_bytes = 8 * views.n_features_out_
+        for chunk in motion_slices(len(motions), row_bytes, _BATCH_BYTES):
+            out[chunk] = score(views.transform(motions[chunk]))
         return out
 
     def _decision(self, X):
-        """Pooled decisions ``(n, n_classes)``, batch by batch, motion by motion."""
+        """Pooled decisions ``(n, n_classes)``, a chunk of motions at a time."""
         check_is_fitted(self, "pipeline_")
         vote = self.pipeline_["vote"]
-        return self._batched(X, partial(vote.decision_function, per_motion=True), False)
+        return self._batched(X, vote.decision_function)
 
     def decision_function(self, X):
         """Pooled decision of the experts, one column per class.
@@ -1463,7 +1465,7 @@ class CopulaRecognizer(
         """Pooled decisions and :meth:`unknown_distances`, from one pass of the views.
 
         Both ``(n_motions, n_classes)``; the decisions are those of
-        :meth:`_decision`, bit for bit (motion by motion). Open-set
+        :meth:`_decision`, bit for bit (row by row). Open-set
         rejection needs the two together.
         """
         check_is_fitted(self, "_unknown_state")
@@ -1473,14 +1475,14 @@ class CopulaRecognizer(
         k = len(self.classes_)
 
         def score(F):
-            # The decisions as _decision computes them (motion by motion);
-            # the distances a batch at a time (matrix products).
-            decision = vote.decision_function(F, per_motion=True)
+            # The decisions as _decision computes them (row by row); the
+            # distances a chunk at a time (matrix products).
+            decision = vote.decision_function(F)
             distances = SharedCovariance.distances_of(
                 state["model"], self._standardised(F)
             )
             unknown = (-decision - dl) / ds + (distances - ml) / ms
             return np.hstack([decision, unknown])
 
-        both = self._batched(X, score, False, width=2 * k)
+        both = self._batched(X, score, width=2 * k)
         return both[:, :k], both[:, k:]
