@@ -113,7 +113,7 @@ from sklearn.preprocessing import FunctionTransformer  # noqa: E402
 
 from skcopula.model_selection import InvertedStratifiedKFold  # noqa: E402
 from skcopula.preprocessing import resample  # noqa: E402
-from skcopula.recognizer import EXPERTS, VIEWS, CopulaRecognizer  # noqa: E402
+from skcopula.recognizer import VIEWS, CopulaRecognizer  # noqa: E402
 
 #: The baselines run at the paper's number of re-sampled points (fixed in
 #: advance, not chosen on the folds); with every frame they are far weaker.
@@ -165,10 +165,13 @@ def _peer(label):
     return lambda: AeonOnMotions(peer, length)
 
 
+#: The recogniser without its trees expert (its defaults before the trees).
+LINEAR_EXPERTS = ("ridge", "template")
+
 METHODS = {
     "EC (paper)": lambda: registered("EC"),
     "CopulaRecognizer": CopulaRecognizer,
-    "CopulaRecognizer +trees": lambda: CopulaRecognizer(experts=EXPERTS),
+    "CopulaRecognizer linear": lambda: CopulaRecognizer(experts=LINEAR_EXPERTS),
     "TC @15": lambda: _baseline("TC"),
     "GMM @15": lambda: _baseline("GMM"),
     "HMM @15": lambda: _baseline("HMM"),
@@ -610,10 +613,10 @@ def main_curve(methods, factories, datasets, cache, repeats=CURVE_REPEATS):
 #: Methods of each protocol when --methods is not given.
 DEFAULT_METHODS = {
     "tenth": tuple(METHODS),
-    "default": ("CopulaRecognizer", "CopulaRecognizer +trees", *PEERS),
+    "default": ("CopulaRecognizer", "CopulaRecognizer linear", *PEERS),
     "curve": (
         "CopulaRecognizer",
-        "CopulaRecognizer +trees",
+        "CopulaRecognizer linear",
         "MiniRocket",
         "MultiRocket-Hydra",
         "QUANT",
@@ -700,7 +703,7 @@ ABLATION = {
         f"without {view}": {"views": tuple(v for v in VIEWS if v != view)}
         for view in VIEWS
     },
-    "with trees": {"experts": EXPERTS},
+    "without trees": {"experts": LINEAR_EXPERTS},
     "ridge expert only": {"experts": ("ridge",)},
     "template expert only": {"experts": ("template",)},
     "n_points=32": {"n_points": 32},

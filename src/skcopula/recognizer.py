@@ -95,22 +95,27 @@ VIEWS = (
 )
 #: The experts that judge the view features, pooled.
 EXPERTS = ("ridge", "template", "trees")
-#: The default experts: the linear ones. With the trees the default split
-#: gains 3.4 points on the panel mean, but at the paper's 1/10 protocol the
-#: model costs 0.95 of MiniRocket's CPU time instead of about 0.2 (the
-#: trees on PenDigits' 1 100 training motions, and on NATOPS' 4 000
-#: features): opt in with ``experts=EXPERTS``.
-DEFAULT_EXPERTS = ("ridge", "template")
-#: The trees expert: extremely randomised trees with QUANT's settings (many
-#: trees, a tenth of the features tried at every split, entropy), bootstrap
-#: samples for out-of-bag decisions.
+#: The default experts: all three (the trees join only with enough motions
+#: a class, :data:`TREES_MIN_PER_CLASS`).
+DEFAULT_EXPERTS = EXPERTS
+#: The trees expert: extremely randomised trees with QUANT's settings (a
+#: tenth of the features tried at every split, entropy), bootstrap samples
+#: for out-of-bag decisions. ``N_TREES`` trees up to ``TREE_MOTIONS /
+#: N_TREES`` training motions, then ``TREE_MOTIONS`` divided by their
+#: number, at least ``MIN_TREES``: the fit's cost (trees times motions)
+#: stops growing, and the votes of each (deeper) tree are sharper. With 32
+#: trees instead of 200 PenDigits' default split lost 0.6 points (96.9
+#: against 97.5) and its 1/10 protocol 0.6 (96.6 against 97.2).
 N_TREES = 200
+MIN_TREES = 32
+TREE_MOTIONS = 40_000
 TREE_MAX_FEATURES = 0.1
 #: Training motions every class needs for the trees expert to join the pool
-#: beside a linear expert (with 2 or 3 a class, the trees changed the rate
-#: of two of three panel sets by less than half a point, at 5 to 15 times
-#: the linear experts' cost).
-TREES_MIN_PER_CLASS = 5
+#: beside a linear expert. With 5 to 7 a class (the 1/10 protocol on NATOPS,
+#: Epilepsy, RacketSports, UWave) the trees moved those sets' rates by 0.1
+#: to 1.6 points at 7 to 10 times the linear experts' cost; with 10 and
+#: more they gain 1.7 to 7 points at the default split.
+TREES_MIN_PER_CLASS = 10
 #: Lags of the "lagged" view, fractions of the motion length.
 LAGS = (0.1, 0.25)
 #: Longest re-sampled length of the "autocorrelation" view (frames).
@@ -651,6 +656,11 @@ def _pool_weights(decisions, y_index, held):
     return {name: float(np.exp(w)) for name, w in zip(names, result.x, strict=True)}
 
 
+def _n_trees(n_motions):
+    """Trees of the trees expert fitted on ``n_motions`` motions."""
+    return int(np.clip(TREE_MOTIONS // max(n_motions, 1), MIN_TREES, N_TREES))
+
+
 def _view_weights(F, view_slices):
     """Mean of the features and a weight per column: views of equal mean square.
 
@@ -787,7 +797,7 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         from sklearn.ensemble import ExtraTreesClassifier
 
         self.trees_ = ExtraTreesClassifier(
-            n_estimators=N_TREES,
+            n_estimators=_n_trees(len(y)),
             max_features=TREE_MAX_FEATURES,
             criterion="entropy",
             bootstrap=True,
@@ -805,7 +815,7 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
 
     def _log_votes(self, proba):
         """Log of the trees' vote shares, floored at half a tree's vote."""
-        return np.log(np.maximum(proba, 0.5 / N_TREES))
+        return np.log(np.maximum(proba, 0.5 / len(self.trees_.estimators_)))
 
     def _linear_part(self):
         """The decision as one linear model, up to a term common to all classes."""
