@@ -14,6 +14,10 @@ from skcopula.model_selection import InvertedStratifiedKFold
 from skcopula.recognizer import (
     DEFAULT_EXPERTS,
     EXPERTS,
+    MIN_TREES,
+    N_TREES,
+    TREE_MOTIONS,
+    TREES_MIN_PER_CLASS,
     VIEWS,
     CopulaRecognizer,
     loo_ridge,
@@ -129,7 +133,8 @@ def test_recognizer_coef_reproduces_decision(fitted_with_trees):
     features = model.pipeline_[:-1].transform(X)
     votes = vote.trees_.predict_proba(features)
     linear = features @ model.coef_.T + model.intercept_
-    linear += model.pool_weights_["trees"] * np.log(np.maximum(votes, 0.5 / 200))
+    floor = 0.5 / len(vote.trees_.estimators_)
+    linear += model.pool_weights_["trees"] * np.log(np.maximum(votes, floor))
     decision = model.decision_function(X)
     np.testing.assert_allclose(
         linear - linear.mean(axis=1, keepdims=True),
@@ -142,13 +147,17 @@ def test_recognizer_coef_reproduces_decision(fitted_with_trees):
 
 @pytest.mark.parametrize(
     ("experts", "per_class"),
-    [(("ridge", "template"), 10), (EXPERTS, 4), (DEFAULT_EXPERTS, 10)],
+    [
+        (("ridge", "template"), TREES_MIN_PER_CLASS),
+        (EXPERTS, 4),
+        (DEFAULT_EXPERTS, TREES_MIN_PER_CLASS - 1),
+    ],
 )
 def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class):
     """Without the trees, coef_ alone gives the decision (one linear model).
 
-    The trees stay out when asked to and when a class has fewer than 5
-    training motions.
+    The trees stay out when asked to and, by default, when a class has
+    fewer than ``TREES_MIN_PER_CLASS`` (10) training motions.
     """
     X, y = _data(per_class=per_class, lengths=(40, 60))
     model = CopulaRecognizer(experts=experts).fit(X, y)
@@ -162,6 +171,55 @@ def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class
         linear - linear.mean(axis=1, keepdims=True),
         decision - decision.mean(axis=1, keepdims=True),
         atol=1e-8 * np.abs(decision).max(),
+    )
+
+
+def test_recognizer_defaults_grow_trees_from_ten_motions_a_class():
+    """The defaults are all three experts; the trees join at 10 motions a class.
+
+    With one class of 9 motions the model is the linear experts' (the same
+    decisions as ``experts=("ridge", "template")``); with every class at
+    10, 200 trees join the pool.
+    """
+    assert DEFAULT_EXPERTS == EXPERTS == ("ridge", "template", "trees")
+    assert CopulaRecognizer().experts == EXPERTS
+    X, y = _data(per_class=TREES_MIN_PER_CLASS, lengths=(40, 60))
+    model = CopulaRecognizer().fit(X, y)
+    assert set(model.pool_weights_) == {"linear", "trees"}
+    assert len(model.pipeline_[-1].trees_.estimators_) == N_TREES == 200
+    short = np.flatnonzero(y != "c0")[1:]  # c1 loses a motion: 9
+    keep = np.r_[np.flatnonzero(y == "c0"), short]
+    X9, y9 = [X[i] for i in keep], y[keep]
+    linear = CopulaRecognizer(experts=("ridge", "template")).fit(X9, y9)
+    gated = CopulaRecognizer().fit(X9, y9)
+    assert gated.pool_weights_ == {"linear": 1.0}
+    assert np.array_equal(gated.decision_function(X), linear.decision_function(X))
+
+
+@pytest.mark.parametrize(
+    ("n_motions", "n_trees"),
+    [(10, 200), (200, 200), (201, 199), (400, 100), (1099, 36), (1250, 32), (7494, 32)],
+)
+def test_trees_of_the_trees_expert(n_motions, n_trees):
+    """200 trees up to 200 training motions, then 40 000 / n, at least 32."""
+    from skcopula.recognizer import _n_trees
+
+    assert (N_TREES, MIN_TREES, TREE_MOTIONS) == (200, 32, 40_000)
+    assert _n_trees(n_motions) == n_trees
+
+
+def test_trees_expert_fits_fewer_trees_on_many_motions():
+    """The vote on 800 motions fits 50 trees, and floors their votes at half a tree."""
+    from skcopula.recognizer import _PooledVote
+
+    rng = np.random.default_rng(0)
+    y = np.repeat(np.arange(4), 200)
+    F = rng.normal(size=(800, 6)) + y[:, None]
+    vote = _PooledVote(view_slices=[slice(0, 3), slice(3, 6)]).fit(F, y)
+    assert len(vote.trees_.estimators_) == 50
+    proba = vote.trees_.predict_proba(F[:5])
+    np.testing.assert_array_equal(
+        vote._log_votes(proba), np.log(np.maximum(proba, 0.5 / 50))
     )
 
 

@@ -34,7 +34,7 @@ marginals (Sklar's theorem splits a distribution into both):
     three time scales, ``d`` of 1/64, 1/16 and 1/4 of the motion (how fast it
     moves, at several scales).
 
-Two experts judge the views by default, a third on request. The ridge expert gives every view its own
+Three experts judge the views, the third only with enough motions. The ridge expert gives every view its own
 ridge classifier (one-vs-rest targets, the penalty chosen from ``alphas``
 by the closed-form leave-one-out error, :func:`loo_ridge`) and sums their
 votes; the template expert compares a motion with one template per class,
@@ -42,16 +42,16 @@ the mean of its training motions' features (the paper's eq. 9 carried over
 to the views). Both are calibrated on their leave-one-out decisions and
 pooled; that part is linear in the features, up to a term common to all
 classes (``coef_``, named by ``feature_names_out_``): a weighted sum of
-rank correlations and quantiles. The trees expert
-(``experts=EXPERTS``), extremely randomised trees on the same feature table
-(QUANT's settings), is what grows with the number of training motions; its out-of-bag votes and the linear part's
+rank correlations and quantiles. The trees expert,
+extremely randomised trees on the same feature table (QUANT's settings),
+joining when every class has at least 10 training motions, is what grows
+with the number of training motions; its out-of-bag votes and the linear part's
 leave-one-out decisions weigh the two in the pool (least held-out
 log-loss), and ``feature_importances_`` name the rank correlations and
 quantiles it rests on.
 """
 
 import warnings
-from functools import partial
 from numbers import Integral, Real
 
 import numpy as np
@@ -907,8 +907,9 @@ class CopulaRecognizer(
     ``n_points`` and 256 frames), marginal quantiles of channels
     and velocities over the whole motion (``"quantiles"``) and per half and
     quarter (``"segments"``), and quantiles of increments at three time
-    scales (``"increments"``). Two experts judge the features by default
-    (``"ridge"``, ``"template"``), a third (``"trees"``) on request:
+    scales (``"increments"``). Three experts judge the features
+    (``"ridge"``, ``"template"``, and ``"trees"`` when every class has at
+    least 10 training motions):
 
     * ``"ridge"``: every view trains a ridge classifier whose penalty is
       chosen among ``alphas`` by its closed-form leave-one-out error
@@ -916,15 +917,18 @@ class CopulaRecognizer(
     * ``"template"``: one template per class, the mean of its training
       motions' features (every view weighted to the same mean squared norm),
       and minus the squared distance to it, as the paper's nearest template.
-    * ``"trees"``: 200 extremely randomised trees on the whole feature
-      table (a tenth of the features tried at every split, entropy, as
-      QUANT; bootstrap samples), the logarithm of their vote shares; its
-      capacity grows with the number of training motions, where the linear
-      experts saturate. Beside a linear expert it joins only when every
-      class has at least 5 training motions. It is not a default: it
-      raised the default-split panel mean by 3.4 points but the cost at
-      the paper's 1/10 protocol from about 0.2 to 0.95 of MiniRocket's
-      (``docs/recognizer.md``).
+    * ``"trees"``: extremely randomised trees on the whole feature table
+      (a tenth of the features tried at every split, entropy, as QUANT;
+      bootstrap samples), the logarithm of their vote shares; its capacity
+      grows with the number of training motions, where the linear experts
+      saturate. 200 trees up to 200 training motions, then 40 000 divided
+      by their number (at least 32), so that the fit's cost stops growing
+      with the motions. Beside a linear expert it joins only when every
+      class has at least 10 training motions (below, the model is the
+      linear experts' alone): on the archive's default splits it raised
+      the panel mean from 92.6% to 96.0%, at the paper's 1/10 protocol
+      only PenDigits has that many (89.8% to 96.6%), and the cost stays
+      below a fifth of MiniRocket's (``docs/recognizer.md``).
 
     Each linear expert's decision is divided by a temperature fitted on its
     own leave-one-out decisions of the training motions, and their mean (a
@@ -954,10 +958,10 @@ class CopulaRecognizer(
     views : tuple of str, default=("dependence", "lagged", "autocorrelation", \
 "quantiles", "segments", "increments")
         The views, distinct names among the six above.
-    experts : tuple of str, default=("ridge", "template")
+    experts : tuple of str, default=("ridge", "template", "trees")
         The experts pooled, distinct names among ``"ridge"``,
         ``"template"`` and ``"trees"``. Without ``"trees"``, or with a
-        class of fewer than 5 training motions beside a linear expert,
+        class of fewer than 10 training motions beside a linear expert,
         the decision is one linear model of the features (``coef_``).
     alphas : sequence of float, default=13 values from 1e-2 to 1e4
         Ridge penalties; each view keeps the one with the least
@@ -1047,7 +1051,7 @@ class CopulaRecognizer(
     One training motion per class: no motion has a held-out decision, so
     the ridge temperature is 1 (its targets are +-1), the template
     temperature is the median squared distance between templates, and the
-    trees do not join (fewer than 5 motions per class).
+    trees do not join (fewer than 10 motions per class).
 
     The features are computed in batches of at most 256 motions and about
     16 MiB of working memory. ``predict``, ``decision_function``,
