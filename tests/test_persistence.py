@@ -43,8 +43,8 @@ def test_load_model_copula_recognizer_with_trees(tmp_path):
     from skcopula.recognizer import EXPERTS, CopulaRecognizer
 
     rng = np.random.default_rng(0)
-    X = [rng.normal(size=(30, 2)).cumsum(axis=0) for _ in range(20)]
-    y = np.repeat(["a", "b"], 10)
+    X = [rng.normal(size=(30, 2)).cumsum(axis=0) for _ in range(64)]
+    y = np.repeat(["a", "b"], 32)
     model = CopulaRecognizer(experts=EXPERTS).fit(X, y)
     assert "trees" in model.pool_weights_
     loaded = load_model(save_model(model, tmp_path / "m.skops"))

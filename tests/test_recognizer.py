@@ -17,6 +17,7 @@ from skcopula.recognizer import (
     MIN_TREES,
     N_TREES,
     TREE_MOTIONS,
+    TREES_MIN_MOTIONS,
     TREES_MIN_PER_CLASS,
     VIEWS,
     CopulaRecognizer,
@@ -116,7 +117,7 @@ def test_recognizer_decision_function_shapes(fitted):
 
 @pytest.fixture(scope="module")
 def fitted_with_trees():
-    X, y = _data(per_class=10, lengths=(40, 60))
+    X, y = _data(per_class=22, lengths=(40, 60))
     return CopulaRecognizer(experts=EXPERTS).fit(X, y), X, y
 
 
@@ -148,16 +149,17 @@ def test_recognizer_coef_reproduces_decision(fitted_with_trees):
 @pytest.mark.parametrize(
     ("experts", "per_class"),
     [
-        (("ridge", "template"), TREES_MIN_PER_CLASS),
+        (("ridge", "template"), 22),
         (EXPERTS, 4),
-        (DEFAULT_EXPERTS, TREES_MIN_PER_CLASS - 1),
+        (DEFAULT_EXPERTS, 21),
     ],
 )
 def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class):
     """Without the trees, coef_ alone gives the decision (one linear model).
 
-    The trees stay out when asked to and, by default, when a class has
-    fewer than ``TREES_MIN_PER_CLASS`` (10) training motions.
+    The trees stay out when asked to, when a class has fewer than 5
+    training motions and, by default, with fewer than 64 motions (3 classes
+    of 21).
     """
     X, y = _data(per_class=per_class, lengths=(40, 60))
     model = CopulaRecognizer(experts=experts).fit(X, y)
@@ -174,26 +176,33 @@ def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class
     )
 
 
-def test_recognizer_defaults_grow_trees_from_ten_motions_a_class():
-    """The defaults are all three experts; the trees join at 10 motions a class.
+def test_recognizer_defaults_grow_trees_from_64_motions_5_a_class():
+    """The defaults are all three experts; the trees join from 64 motions, 5 a class.
 
-    With one class of 9 motions the model is the linear experts' (the same
-    decisions as ``experts=("ridge", "template")``); with every class at
-    10, 200 trees join the pool.
+    With 63 motions, or 68 of which one class has 4, the model is the
+    linear experts' (the same decisions as ``experts=("ridge",
+    "template")``); with 64 motions, or 69 of which one class has 5, 200
+    trees join the pool.
     """
     assert DEFAULT_EXPERTS == EXPERTS == ("ridge", "template", "trees")
     assert CopulaRecognizer().experts == EXPERTS
-    X, y = _data(per_class=TREES_MIN_PER_CLASS, lengths=(40, 60))
-    model = CopulaRecognizer().fit(X, y)
-    assert set(model.pool_weights_) == {"linear", "trees"}
-    assert len(model.pipeline_[-1].trees_.estimators_) == N_TREES == 200
-    short = np.flatnonzero(y != "c0")[1:]  # c1 loses a motion: 9
-    keep = np.r_[np.flatnonzero(y == "c0"), short]
-    X9, y9 = [X[i] for i in keep], y[keep]
-    linear = CopulaRecognizer(experts=("ridge", "template")).fit(X9, y9)
-    gated = CopulaRecognizer().fit(X9, y9)
-    assert gated.pool_weights_ == {"linear": 1.0}
-    assert np.array_equal(gated.decision_function(X), linear.decision_function(X))
+    assert (TREES_MIN_MOTIONS, TREES_MIN_PER_CLASS) == (64, 5)
+    X, y = _data(n_classes=5, per_class=16, lengths=(30, 40))
+    c0, rest = np.flatnonzero(y == "c0"), np.flatnonzero(y != "c0")
+    joins = {64: rest, 69: np.r_[c0[:5], rest]}
+    stays_out = {63: rest[1:], 68: np.r_[c0[:4], rest]}
+    for n, keep in joins.items():
+        assert len(keep) == n
+        model = CopulaRecognizer().fit([X[i] for i in keep], y[keep])
+        assert set(model.pool_weights_) == {"linear", "trees"}
+        assert len(model.pipeline_[-1].trees_.estimators_) == N_TREES == 200
+    for n, keep in stays_out.items():
+        assert len(keep) == n
+        X_, y_ = [X[i] for i in keep], y[keep]
+        gated = CopulaRecognizer().fit(X_, y_)
+        assert gated.pool_weights_ == {"linear": 1.0}
+        linear = CopulaRecognizer(experts=("ridge", "template")).fit(X_, y_)
+        assert np.array_equal(gated.decision_function(X), linear.decision_function(X))
 
 
 @pytest.mark.parametrize(
@@ -235,7 +244,7 @@ def test_trees_expert_fits_fewer_trees_on_many_motions():
 )
 def test_recognizer_experts_pool(experts):
     """Each expert alone and pooled fit; a temperature per linear expert."""
-    X, y = _data(per_class=10, lengths=(40, 60))
+    X, y = _data(per_class=22, lengths=(40, 60))
     model = CopulaRecognizer(experts=experts).fit(X, y)
     linear = [e for e in experts if e != "trees"]
     assert sorted(model.temperatures_) == sorted(linear)
@@ -272,9 +281,10 @@ def test_pool_weights_favour_the_expert_that_held_out_well():
 
 def test_recognizer_random_state_makes_fit_repeatable():
     """The same random_state gives the same trees, hence the same decisions."""
-    X, y = _data(per_class=10, lengths=(40, 60))
+    X, y = _data(per_class=22, lengths=(40, 60))
     a = CopulaRecognizer(experts=EXPERTS, random_state=3).fit(X, y)
     b = CopulaRecognizer(experts=EXPERTS, random_state=3).fit(X, y)
+    assert "trees" in a.pool_weights_
     a, b = a.decision_function(X), b.decision_function(X)
     assert np.array_equal(a, b)
 

@@ -44,7 +44,7 @@ pooled; that part is linear in the features, up to a term common to all
 classes (``coef_``, named by ``feature_names_out_``): a weighted sum of
 rank correlations and quantiles. The trees expert,
 extremely randomised trees on the same feature table (QUANT's settings),
-joining when every class has at least 10 training motions, is what grows
+joining with at least 64 training motions, 5 a class, is what grows
 with the number of training motions; its out-of-bag votes and the linear part's
 leave-one-out decisions weigh the two in the pool (least held-out
 log-loss), and ``feature_importances_`` name the rank correlations and
@@ -95,8 +95,8 @@ VIEWS = (
 )
 #: The experts that judge the view features, pooled.
 EXPERTS = ("ridge", "template", "trees")
-#: The default experts: all three (the trees join only with enough motions
-#: a class, :data:`TREES_MIN_PER_CLASS`).
+#: The default experts: all three (the trees join only with enough motions,
+#: :data:`TREES_MIN_PER_CLASS` and :data:`TREES_MIN_MOTIONS`).
 DEFAULT_EXPERTS = EXPERTS
 #: The trees expert: extremely randomised trees with QUANT's settings (a
 #: tenth of the features tried at every split, entropy), bootstrap samples
@@ -110,12 +110,17 @@ N_TREES = 200
 MIN_TREES = 32
 TREE_MOTIONS = 40_000
 TREE_MAX_FEATURES = 0.1
-#: Training motions every class needs for the trees expert to join the pool
-#: beside a linear expert. With 5 to 7 a class (the 1/10 protocol on NATOPS,
-#: Epilepsy, RacketSports, UWave) the trees moved those sets' rates by 0.1
-#: to 1.6 points at 7 to 10 times the linear experts' cost; with 10 and
-#: more they gain 1.7 to 7 points at the default split.
-TREES_MIN_PER_CLASS = 10
+#: Training motions the trees expert needs to join the pool beside a linear
+#: expert: every class at least ``TREES_MIN_PER_CLASS``, and at least
+#: ``TREES_MIN_MOTIONS`` in all. Below (the paper's 1/10 protocol on NATOPS,
+#: Epilepsy, RacketSports, UWave: 27 to 44 motions, 5 to 7 a class) their
+#: bootstrap trees have about ten nodes, their out-of-bag votes are few, and
+#: they moved those sets' rates by 0.1 to 1.6 points at 7 to 10 times the
+#: linear experts' cost; from 90 motions (Libras at 1/4 of its motions, 6 a
+#: class) on they gain 1.7 to 7 points. Both thresholds were chosen on the
+#: development panel's learning curve and 1/10 protocol.
+TREES_MIN_PER_CLASS = 5
+TREES_MIN_MOTIONS = 64
 #: Lags of the "lagged" view, fractions of the motion length.
 LAGS = (0.1, 0.25)
 #: Longest re-sampled length of the "autocorrelation" view (frames).
@@ -775,9 +780,8 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         linear = sum(loo_parts) / len(loo_parts) if loo_parts else 0.0
         self.pool_weights_ = {"linear": 1.0} if loo_parts else {}
         counts = np.bincount(y, minlength=self.n_classes_)
-        if "trees" in self.experts and (
-            not loo_parts or counts.min() >= TREES_MIN_PER_CLASS
-        ):
+        enough = counts.min() >= TREES_MIN_PER_CLASS and len(y) >= TREES_MIN_MOTIONS
+        if "trees" in self.experts and (not loo_parts or enough):
             loo_trees = self._trees(F, y)
             parts = {"linear": linear} if loo_parts else {}
             parts["trees"] = loo_trees
@@ -908,8 +912,8 @@ class CopulaRecognizer(
     and velocities over the whole motion (``"quantiles"``) and per half and
     quarter (``"segments"``), and quantiles of increments at three time
     scales (``"increments"``). Three experts judge the features
-    (``"ridge"``, ``"template"``, and ``"trees"`` when every class has at
-    least 10 training motions):
+    (``"ridge"``, ``"template"``, and ``"trees"`` with at least 64 training
+    motions, 5 a class):
 
     * ``"ridge"``: every view trains a ridge classifier whose penalty is
       chosen among ``alphas`` by its closed-form leave-one-out error
@@ -923,8 +927,8 @@ class CopulaRecognizer(
       grows with the number of training motions, where the linear experts
       saturate. 200 trees up to 200 training motions, then 40 000 divided
       by their number (at least 32), so that the fit's cost stops growing
-      with the motions. Beside a linear expert it joins only when every
-      class has at least 10 training motions (below, the model is the
+      with the motions. Beside a linear expert it joins only with at least
+      64 training motions and 5 in every class (below, the model is the
       linear experts' alone): on the archive's default splits it raised
       the panel mean from 92.6% to 96.0%, at the paper's 1/10 protocol
       only PenDigits has that many (89.8% to 96.6%), and the cost stays
@@ -960,8 +964,9 @@ class CopulaRecognizer(
         The views, distinct names among the six above.
     experts : tuple of str, default=("ridge", "template", "trees")
         The experts pooled, distinct names among ``"ridge"``,
-        ``"template"`` and ``"trees"``. Without ``"trees"``, or with a
-        class of fewer than 10 training motions beside a linear expert,
+        ``"template"`` and ``"trees"``. Without ``"trees"``, or with fewer
+        than 64 training motions or a class of fewer than 5 beside a
+        linear expert,
         the decision is one linear model of the features (``coef_``).
     alphas : sequence of float, default=13 values from 1e-2 to 1e4
         Ridge penalties; each view keeps the one with the least
@@ -1051,7 +1056,7 @@ class CopulaRecognizer(
     One training motion per class: no motion has a held-out decision, so
     the ridge temperature is 1 (its targets are +-1), the template
     temperature is the median squared distance between templates, and the
-    trees do not join (fewer than 10 motions per class).
+    trees do not join (fewer than 5 motions per class).
 
     The features are computed in batches of at most 256 motions and about
     16 MiB of working memory. ``predict``, ``decision_function``,
