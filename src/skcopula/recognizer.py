@@ -103,9 +103,10 @@ DEFAULT_EXPERTS = EXPERTS
 #: for out-of-bag decisions. ``N_TREES`` trees up to ``TREE_MOTIONS /
 #: N_TREES`` training motions, then ``TREE_MOTIONS`` divided by their
 #: number, at least ``MIN_TREES``: the fit's cost (trees times motions)
-#: stops growing, and the votes of each (deeper) tree are sharper. With 32
-#: trees instead of 200 PenDigits' default split lost 0.6 points (96.9
-#: against 97.5) and its 1/10 protocol 0.6 (96.6 against 97.2).
+#: stops growing with the motions. With 32 trees instead of 200 PenDigits'
+#: default split lost 0.6 points (96.9 against 97.5), its 1/10 protocol
+#: 0.6 with 36 (96.6 against 97.2); Libras and RacketSports (151 to 180
+#: motions) lost 0.7 to 1.7 points with 50 to 100 trees.
 N_TREES = 200
 MIN_TREES = 32
 TREE_MOTIONS = 40_000
