@@ -105,8 +105,8 @@ DEFAULT_EXPERTS = EXPERTS
 #: number, at least ``MIN_TREES``: the fit's cost (trees times motions)
 #: stops growing with the motions. With 32 trees instead of 200 PenDigits'
 #: default split lost 0.6 points (96.9 against 97.5), its 1/10 protocol
-#: 0.6 with 36 (96.6 against 97.2); Libras and RacketSports (151 to 180
-#: motions) lost 0.7 to 1.7 points with 50 to 100 trees.
+#: 0.6 with 36 (96.6 against 97.2); Libras (180 motions) lost 1.1 and 1.7
+#: points with 100 and 50 trees, RacketSports (151) 0 and 0.7.
 N_TREES = 200
 MIN_TREES = 32
 TREE_MOTIONS = 40_000
