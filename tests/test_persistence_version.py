@@ -178,6 +178,12 @@ def test_recognizer_pickled_before_the_package_split_loads_and_predicts_the_same
             warnings.simplefilter("ignore", InconsistentVersionWarning)
         model = pickle.loads(raw)
     assert isinstance(model, CopulaRecognizer)
-    assert np.array_equal(model.decision_function(X), expected["decision"])
-    assert np.array_equal(model.unknown_score(X), expected["unknown"])
+    # Within rounding, not bit for bit: the linear part is now summed row by
+    # row (einsum) where 0.2.0 took a matrix product of one row.
+    np.testing.assert_allclose(
+        model.decision_function(X), expected["decision"], rtol=1e-12, atol=1e-12
+    )
+    np.testing.assert_allclose(
+        model.unknown_score(X), expected["unknown"], rtol=1e-12, atol=1e-12
+    )
     assert np.array_equal(model.predict(X).astype(str), expected["predict"])

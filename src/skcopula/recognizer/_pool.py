@@ -13,29 +13,37 @@ from ._ridge import DEFAULT_ALPHAS, loo_ridge
 __all__ = [
     "DEFAULT_EXPERTS",
     "EXPERTS",
+    "MIN_TREES",
     "N_TREES",
+    "TREES_MIN_MOTIONS",
     "TREES_MIN_PER_CLASS",
     "TREE_MAX_FEATURES",
+    "TREE_MOTIONS",
 ]
 
 #: The experts that judge the view features, pooled.
 EXPERTS = ("ridge", "template", "trees")
-#: The default experts: the linear ones. With the trees the default split
-#: gains 3.4 points on the panel mean, but at the paper's 1/10 protocol the
-#: model costs 0.95 of MiniRocket's CPU time instead of about 0.2 (the
-#: trees on PenDigits' 1 100 training motions, and on NATOPS' 4 000
-#: features): opt in with ``experts=EXPERTS``.
-DEFAULT_EXPERTS = ("ridge", "template")
-#: The trees expert: extremely randomised trees with QUANT's settings (many
-#: trees, a tenth of the features tried at every split, entropy), bootstrap
-#: samples for out-of-bag decisions.
+#: The default experts: all three (the trees join only with enough motions,
+#: :data:`TREES_MIN_PER_CLASS` and :data:`TREES_MIN_MOTIONS`).
+DEFAULT_EXPERTS = EXPERTS
+#: The trees expert: extremely randomised trees with QUANT's settings (a
+#: tenth of the features tried at every split, entropy), bootstrap samples
+#: for out-of-bag decisions. ``N_TREES`` trees up to ``TREE_MOTIONS /
+#: N_TREES`` training motions, then ``TREE_MOTIONS`` divided by their
+#: number, at least ``MIN_TREES``: the fit's cost (trees times motions)
+#: stops growing with the motions (what fewer trees cost in accuracy:
+#: ``docs/recognizer.md``).
 N_TREES = 200
+MIN_TREES = 32
+TREE_MOTIONS = 40_000
 TREE_MAX_FEATURES = 0.1
-#: Training motions every class needs for the trees expert to join the pool
-#: beside a linear expert (with 2 or 3 a class, the trees changed the rate
-#: of two of three panel sets by less than half a point, at 5 to 15 times
-#: the linear experts' cost).
+#: Training motions the trees expert needs to join the pool beside a linear
+#: expert: every class at least ``TREES_MIN_PER_CLASS``, and at least
+#: ``TREES_MIN_MOTIONS`` in all; below, the model is the linear experts'
+#: alone. Both thresholds were chosen on the development panel's learning
+#: curve and 1/10 protocol (``docs/recognizer.md``).
 TREES_MIN_PER_CLASS = 5
+TREES_MIN_MOTIONS = 64
 
 
 def _fit_temperature(decision, y_index):
@@ -89,6 +97,11 @@ def _view_weights(F, view_slices):
         norm = np.mean(np.einsum("ij,ij->i", centred, centred))
         weights[sl] = 1.0 / np.sqrt(max(norm, 1e-300) * len(view_slices))
     return mean, weights
+
+
+def _n_trees(n_motions):
+    """Trees of the trees expert fitted on ``n_motions`` motions."""
+    return int(np.clip(TREE_MOTIONS // max(n_motions, 1), MIN_TREES, N_TREES))
 
 
 def _squared_distances(G, templates):
@@ -190,9 +203,8 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         linear = sum(loo_parts) / len(loo_parts) if loo_parts else 0.0
         self.pool_weights_ = {"linear": 1.0} if loo_parts else {}
         counts = np.bincount(y, minlength=self.n_classes_)
-        if "trees" in self.experts and (
-            not loo_parts or counts.min() >= TREES_MIN_PER_CLASS
-        ):
+        enough = counts.min() >= TREES_MIN_PER_CLASS and len(y) >= TREES_MIN_MOTIONS
+        if "trees" in self.experts and (not loo_parts or enough):
             loo_trees = self._trees(F, y)
             parts = {"linear": linear} if loo_parts else {}
             parts["trees"] = loo_trees
@@ -212,7 +224,7 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         from sklearn.ensemble import ExtraTreesClassifier
 
         self.trees_ = ExtraTreesClassifier(
-            n_estimators=N_TREES,
+            n_estimators=_n_trees(len(y)),
             max_features=TREE_MAX_FEATURES,
             criterion="entropy",
             bootstrap=True,
@@ -230,7 +242,7 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
 
     def _log_votes(self, proba):
         """Log of the trees' vote shares, floored at half a tree's vote."""
-        return np.log(np.maximum(proba, 0.5 / N_TREES))
+        return np.log(np.maximum(proba, 0.5 / len(self.trees_.estimators_)))
 
     def _linear_part(self):
         """The decision as one linear model, up to a term common to all classes."""
@@ -262,37 +274,42 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
             self.intercept_ = np.zeros(self.n_classes_)
 
     def _linear_decision(self, F):
-        """The ridge and template experts' pooled decision (before weighting)."""
+        """The ridge and template experts' pooled decision (before weighting).
+
+        Row by row: every product is an ``einsum`` (a sum over the features
+        of one row at a time), not a matrix product, whose rounding depends
+        on the number of rows; so a motion's decision is the one it has
+        alone, bit for bit, in a batch of any size.
+        """
         parts = []
         if "ridge" in self.temperatures_:
-            ridge = F @ self.ridge_coef_.T + self.ridge_intercept_
-            parts.append(ridge / self.temperatures_["ridge"])
+            ridge = np.einsum("ij,kj->ik", F, self.ridge_coef_)
+            parts.append((ridge + self.ridge_intercept_) / self.temperatures_["ridge"])
         if "template" in self.temperatures_:
             G = (F - self.mean_) * self.weights_
-            distances = _squared_distances(G, self.templates_)
+            t = self.templates_
+            distances = (
+                np.einsum("ij,ij->i", G, G)[:, None]
+                - 2.0 * np.einsum("ij,kj->ik", G, t)
+                + np.einsum("ij,ij->i", t, t)[None, :]
+            )
+            distances = np.maximum(distances, 0.0)
             parts.append(-distances / self.temperatures_["template"])
         return sum(parts) / len(parts)
 
-    def decision_function(self, F, per_motion=False):
-        """Pooled decision; ``per_motion`` runs the linear part row by row.
+    def decision_function(self, F):
+        """Pooled decision; a motion's is the one it has alone, bit for bit.
 
-        The trees' votes of a motion do not depend on the rows predicted
-        with it (every tree's leaf values are summed tree by tree, row by
-        row), so they run a batch at a time; the matrix products of the
-        linear part round by their number of rows, so ``per_motion`` gives
-        every motion the decision it has alone, bit for bit.
+        The linear part is computed row by row (:meth:`_linear_decision`);
+        the trees' votes of a motion do not depend on the rows predicted
+        with it either (every tree's leaf values are summed tree by tree,
+        row by row).
         """
         F = np.asarray(F)
         decision = 0.0
         weight = self.pool_weights_.get("linear", 0.0)
         if weight:
-            if per_motion:
-                linear = np.concatenate(
-                    [self._linear_decision(F[i : i + 1]) for i in range(len(F))]
-                )
-            else:
-                linear = self._linear_decision(F)
-            decision = weight * linear
+            decision = weight * self._linear_decision(F)
         if "trees" in self.pool_weights_:
             votes = self._log_votes(self.trees_.predict_proba(F))
             decision = decision + self.pool_weights_["trees"] * votes
