@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from skcopula.datasets import _readers, read_trials, read_ts
+from skcopula.datasets import _table, read_trials, read_ts
 from skcopula.exceptions import UnreadFilesWarning
 
 
@@ -145,7 +145,7 @@ def test_read_trials_peak_memory_at_most_three_times_the_file(tmp_path):
 def test_read_trials_too_large_for_memory_names_the_file(tmp_path, monkeypatch):
     """A file whose values would not fit in memory is refused, named, up front."""
     _tree(tmp_path, {"a/1.csv": ROWS * 100, "b/1.csv": ROWS})
-    monkeypatch.setattr(_readers, "_available_memory", lambda: 1000, raising=False)
+    monkeypatch.setattr(_table, "_available_memory", lambda: 1000, raising=False)
     with pytest.raises(ValueError, match=r"a/1.csv: its values of up to 301 rows"):
         read_trials(tmp_path)
 

@@ -4,8 +4,9 @@ public-archive fetchers."""
 from ._fetchers import UEA_BASE_URL, fetch_uea, get_data_home
 from ._generator import CHANNELS, GRASPS, IN_HAND_MANIPULATIONS, make_hand_motions
 from ._loading import load_dataset, read_recordings
-from ._readers import read_trials, read_ts
 from ._streams import make_stream, read_annotated_recording, read_events
+from ._trials import read_trials
+from ._ts import read_ts
 
 __all__ = [
     "CHANNELS",

@@ -9,7 +9,7 @@ import numpy as np
 from sklearn.utils import Bunch
 
 from .._atomic import temporary_path, write_atomic
-from ._readers import read_ts
+from ._ts import read_ts
 
 __all__ = ["fetch_uea", "get_data_home"]
 

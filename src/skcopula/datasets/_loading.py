@@ -15,15 +15,10 @@ import numpy as np
 from sklearn.utils import Bunch
 
 from ._generator import make_hand_motions
-from ._readers import (
-    _matches,
-    _natural_key,
-    _read_table,
-    _unread_warning,
-    _walk,
-    read_trials,
-    read_ts,
-)
+from ._table import _read_table
+from ._trials import read_trials
+from ._ts import read_ts
+from ._walk import _matches, _natural_key, _unread_warning, _walk
 
 __all__ = ["BUILTIN_DATASETS", "load_dataset", "read_recordings"]
 
