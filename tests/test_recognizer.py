@@ -633,3 +633,23 @@ def test_recognizer_open_set_one_pass_scores_equal_two_passes(n_classes):
     S, U = model.open_set_._scores(T)
     np.testing.assert_array_equal(S, score_matrix(inner, T, n_classes))
     np.testing.assert_array_equal(U, rejection_matrix(inner, T))
+
+
+@pytest.mark.parametrize("scale", [1e154, 1e200, 1e300])
+def test_recognizer_features_are_scale_free_at_huge_magnitudes(scale):
+    """Values of 1e154 and more: the quantile views are not zeroed."""
+    from skcopula import CopulaRecognizer
+
+    rng = np.random.default_rng(0)
+    X = rng.normal(size=(12, 40, 3))
+    X[1::2, :, 0] += np.linspace(0, 3, 40)
+    y = [0, 1] * 6
+    small = CopulaRecognizer(n_points=16).fit(X, y)
+    huge = CopulaRecognizer(n_points=16).fit(X * scale, y)
+    assert np.isfinite(huge.pipeline_[:-1].transform(X * scale)).all()
+    np.testing.assert_allclose(
+        huge.pipeline_[:-1].transform(X * scale),
+        small.pipeline_[:-1].transform(X),
+        atol=1e-9,
+    )
+    assert (huge.predict(X * scale) == small.predict(X)).all()

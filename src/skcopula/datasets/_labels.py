@@ -9,7 +9,9 @@ import csv
 import io
 import re
 import unicodedata
+from pathlib import Path
 
+from ._layout import _subject_prefix
 from ._text import _decode
 
 
@@ -79,3 +81,41 @@ def _check_lookalike_labels(labels, where):
                 "that each class is written one way."
             )
         forms.setdefault(key, label)
+
+
+def _label_and_subject(
+    file,
+    relpath,
+    listed_label,
+    listed_subject,
+    *,
+    label_from,
+    label_regex,
+    subject_from,
+    subject_regex,
+    layout,
+):
+    """The ``(label, subject)`` of the trial ``file`` at ``relpath``.
+
+    ``listed_label`` and ``listed_subject`` are the manifest's (None without
+    one); ``layout`` is the layout used for ``label_from="folder"``. The
+    subject is None when nothing says it.
+    """
+    parts = Path(relpath).parts
+    if label_from == "folder":
+        label = parts[-2]
+    elif label_from == "regex":
+        label = _from_regex(label_regex, relpath, "label", file)
+    else:
+        label = listed_label
+    if subject_from == "regex":
+        subject = _from_regex(subject_regex, relpath, "subject", file)
+    elif subject_from == "manifest":
+        subject = listed_subject
+    elif layout == "subject/class" and label_from == "folder":
+        subject = parts[0]
+    elif layout == "class/subject_" and label_from == "folder":
+        subject = _subject_prefix(parts[-1])
+    else:
+        subject = None
+    return label, subject

@@ -50,3 +50,28 @@ def _detect_layout(rels, root):
         "(root/<class>/<subject>_<file>), or label_from='regex', and move the "
         "files that do not fit."
     )
+
+
+def _layout_of(files, root, layout):
+    """The layout of the trial ``files`` under ``root``, each file checked.
+
+    ``layout="auto"`` is detected (:func:`_detect_layout`); a file at a depth
+    the layout does not read, or without the ``<subject>_`` of
+    ``"class/subject_"``, raises a ``ValueError`` naming it.
+    """
+    parts = [f.relative_to(root).parts for f in files]
+    used = _detect_layout(parts, root) if layout == "auto" else layout
+    depth = 2 if used == "subject/class" else 1
+    for f, p in zip(files, parts, strict=True):
+        if len(p) - 1 != depth:
+            raise ValueError(
+                f"{f} is {len(p) - 1} folder(s) deep, but the layout "
+                f"{used!r} reads files {depth} folder(s) deep "
+                f"({_LAYOUT_TREES[used]}); pass another layout, or move the file."
+            )
+        if used == "class/subject_" and _subject_prefix(p[-1]) is None:
+            raise ValueError(
+                f"{f}: the layout 'class/subject_' needs file names "
+                "<subject>_<rest>, and this name has no '_' after a subject."
+            )
+    return used

@@ -18,7 +18,13 @@ from ._generator import make_hand_motions
 from ._table import _read_table
 from ._trials import read_trials
 from ._ts import read_ts
-from ._walk import _matches, _natural_key, _unread_warning, _walk
+from ._walk import (
+    _natural_key,
+    _refuse_broken_links,
+    _split_by_pattern,
+    _unread_warning,
+    _walk,
+)
 
 __all__ = ["BUILTIN_DATASETS", "load_dataset", "read_recordings"]
 
@@ -316,17 +322,10 @@ def read_recordings(
         if path.is_dir():
             found = _walk(path)
             rel = lambda p, path=path: p.relative_to(path).as_posix()  # noqa: E731
-            for link in found["broken"]:
-                if _matches(rel(link), pattern):
-                    raise ValueError(
-                        f"{link} is a broken symbolic link (to "
-                        f"{os.readlink(link)}); remove it or restore its target."
-                    )
-            chosen = [f for f in found["files"] if _matches(rel(f), pattern)]
+            _refuse_broken_links(found["broken"], path, pattern)
+            chosen, other = _split_by_pattern(found["files"], path, pattern)
             groups = {
-                f"file(s) not matching pattern {pattern!r}": [
-                    f for f in found["files"] if not _matches(rel(f), pattern)
-                ],
+                f"file(s) not matching pattern {pattern!r}": other,
                 "broken symbolic link(s)": found["broken"],
                 "special file(s)": found["other"],
                 "symbolic link(s) to a folder or file read under its own name": (

@@ -218,6 +218,61 @@ def _read_table(
     width = len(cells0)
     if names is not None:
         _check_names(path, names, width)
+    t, cols = _table_columns(path, names, width, usecols, time_column, reference)
+    use = cols if t is None else [t, *cols]
+    everything = use == list(range(width))
+    bound = _line_count_bound(path)
+    _check_fits_in_memory(path, bound, len(use), "its values")
+    values = np.empty((bound, len(cols)))
+    stamps = None if t is None else np.empty(bound)
+    numbers = np.empty(bound, dtype=np.int64)
+    filled = 0
+
+    def flush(chunk, rows):
+        nonlocal filled
+        block = _parse_rows(path, chunk, rows, use, everything)
+        k = len(rows)
+        if stamps is None:
+            values[filled : filled + k] = block
+        else:
+            stamps[filled : filled + k] = block[:, 0]
+            values[filled : filled + k] = block[:, 1:]
+        numbers[filled : filled + k] = [n for n, _ in chunk]
+        filled += k
+
+    chunk, rows = [(n0, line0)], [cells0]
+    for n, line in lines:
+        cells = _row_cells(line, sep)
+        if len(cells) != width:
+            raise ValueError(
+                f"{path}, line {n}: {len(cells)} values, but the first data row "
+                f"has {width}; every row of a trial must have the same columns."
+            )
+        chunk.append((n, line))
+        rows.append(cells)
+        if len(rows) == _CHUNK_ROWS:
+            flush(chunk, rows)
+            chunk, rows = [], []
+    if rows:
+        flush(chunk, rows)
+    values.resize((filled, len(cols)), refcheck=False)
+    times = None
+    if stamps is not None:
+        stamps.resize(filled, refcheck=False)
+        times = stamps
+        _check_times(times, numbers, path)
+    channel_names = None if names is None else [names[j] for j in cols]
+    time_name = None if names is None or t is None else names[t]
+    return values, channel_names, times, time_name
+
+
+def _table_columns(path, names, width, usecols, time_column, reference):
+    """``(index of the time column or None, indices of the channels)`` of a file.
+
+    ``names`` are the file's header names (None without one), ``width`` its
+    number of columns; with a ``reference`` the channels are those of the
+    reference, found by name (see :func:`_read_table`).
+    """
     t = None
     if reference is not None and reference[0] is not None:
         names0, time_name0, source = reference
@@ -259,64 +314,33 @@ def _read_table(
         raise ValueError(
             f"{path}: usecols={usecols!r} (without the time column) selects no column."
         )
-    use = cols if t is None else [t, *cols]
-    everything = use == list(range(width))
-    bound = _line_count_bound(path)
-    _check_fits_in_memory(path, bound, len(use), "its values")
-    values = np.empty((bound, len(cols)))
-    stamps = None if t is None else np.empty(bound)
-    numbers = np.empty(bound, dtype=np.int64)
-    filled = 0
+    return t, cols
 
-    def flush(chunk, rows):
-        nonlocal filled
-        texts = " ".join(text for _, text in chunk)
-        block = None
-        if not _ODD_CHARACTERS.search(texts):
-            try:
-                block = np.array(
-                    rows if everything else [[c[j] for j in use] for c in rows],
-                    dtype=float,
-                )
-            except ValueError:
-                block = None
-        if block is None or np.isinf(block).any():
-            for (n, _), cells in zip(chunk, rows, strict=True):
-                error = _bad_cell(path, n, cells, use)
-                if error is not None:
-                    raise error
-            if block is None:  # odd characters outside the chosen columns
-                block = np.array([[c[j] for j in use] for c in rows], dtype=float)
-        k = len(rows)
-        if stamps is None:
-            values[filled : filled + k] = block
-        else:
-            stamps[filled : filled + k] = block[:, 0]
-            values[filled : filled + k] = block[:, 1:]
-        numbers[filled : filled + k] = [n for n, _ in chunk]
-        filled += k
 
-    chunk, rows = [(n0, line0)], [cells0]
-    for n, line in lines:
-        cells = _row_cells(line, sep)
-        if len(cells) != width:
-            raise ValueError(
-                f"{path}, line {n}: {len(cells)} values, but the first data row "
-                f"has {width}; every row of a trial must have the same columns."
+def _parse_rows(path, chunk, rows, use, everything):
+    """The float block of the columns ``use`` of a chunk of rows.
+
+    ``chunk`` holds the ``(line number, text)`` of the ``rows`` (their
+    cells); ``everything`` says ``use`` is every column. One numpy call
+    parses a clean chunk; a chunk with an odd character or an infinity is
+    checked cell by cell, and its first bad cell raises a ``ValueError``
+    naming the line and column.
+    """
+    texts = " ".join(text for _, text in chunk)
+    block = None
+    if not _ODD_CHARACTERS.search(texts):
+        try:
+            block = np.array(
+                rows if everything else [[c[j] for j in use] for c in rows],
+                dtype=float,
             )
-        chunk.append((n, line))
-        rows.append(cells)
-        if len(rows) == _CHUNK_ROWS:
-            flush(chunk, rows)
-            chunk, rows = [], []
-    if rows:
-        flush(chunk, rows)
-    values.resize((filled, len(cols)), refcheck=False)
-    times = None
-    if stamps is not None:
-        stamps.resize(filled, refcheck=False)
-        times = stamps
-        _check_times(times, numbers, path)
-    channel_names = None if names is None else [names[j] for j in cols]
-    time_name = None if names is None or t is None else names[t]
-    return values, channel_names, times, time_name
+        except ValueError:
+            block = None
+    if block is None or np.isinf(block).any():
+        for (n, _), cells in zip(chunk, rows, strict=True):
+            error = _bad_cell(path, n, cells, use)
+            if error is not None:
+                raise error
+        if block is None:  # odd characters outside the chosen columns
+            block = np.array([[c[j] for j in use] for c in rows], dtype=float)
+    return block

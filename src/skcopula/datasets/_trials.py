@@ -1,16 +1,30 @@
-"""The reader of a folder of recordings stored one trial per text file."""
+"""The reader of a folder of recordings stored one trial per text file.
 
+:func:`read_trials` is a composition of steps, each a function of its own:
+the options checked, the folder walked (every entry accounted for), the
+trial files chosen (by a manifest, or by the pattern and the layout), the
+unread ones warned about once, then every trial read in order (its label,
+subject and table), and the Bunch assembled.
+"""
+
+import functools
 import numbers
-import os
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 from sklearn.utils import Bunch
 
-from ._labels import _check_lookalike_labels, _from_regex, _read_manifest
-from ._layout import _LAYOUT_TREES, LAYOUTS, _detect_layout, _subject_prefix
+from ._labels import _check_lookalike_labels, _label_and_subject, _read_manifest
+from ._layout import LAYOUTS, _layout_of
 from ._table import _read_table
-from ._walk import _matches, _natural_key, _unread_warning, _walk
+from ._walk import (
+    _natural_key,
+    _refuse_broken_links,
+    _split_by_pattern,
+    _unread_warning,
+    _walk,
+)
 
 __all__ = ["read_trials"]
 
@@ -171,6 +185,103 @@ def read_trials(
     (['thumb', 'index'], (2, 2), 100.0)
     """
     root = Path(path)
+    layout = _check_options(
+        root,
+        layout=layout,
+        label_from=label_from,
+        label_regex=label_regex,
+        manifest=manifest,
+        subject_from=subject_from,
+        subject_regex=subject_regex,
+        header=header,
+    )
+    found = _walk(root)
+    uses_manifest = "manifest" in (label_from, subject_from)
+    if not uses_manifest:
+        _refuse_broken_links(found["broken"], root, pattern)
+    unread = _unread_of_walk(found, root)
+    manifest_path = Path(manifest).resolve() if manifest is not None else None
+    files = [f for f in found["files"] if f.resolve() != manifest_path]
+    if uses_manifest:
+        entries, left = _manifest_entries(manifest, root, files, encoding)
+        used_layout = "class" if label_from == "folder" else None
+    else:
+        entries, used_layout, left = _pattern_entries(
+            files, root, pattern, label_from, layout
+        )
+    unread.update(left)
+    if not entries:
+        raise _no_trials_error(root, pattern, label_from, unread)
+    _unread_warning(root, unread, len(found["hidden"]))
+
+    origin = functools.partial(
+        _label_and_subject,
+        label_from=label_from,
+        label_regex=label_regex,
+        subject_from=subject_from,
+        subject_regex=subject_regex,
+        layout=used_layout,
+    )
+    read = functools.partial(
+        _read_table,
+        delimiter=delimiter,
+        header=header,
+        usecols=usecols,
+        comment=comment,
+        encoding=encoding,
+        time_column=time_column,
+    )
+    trials = _read_entries(entries, root, manifest, origin, read)
+    target = [trial.label for trial in trials]
+    _check_lookalike_labels(target, root if manifest is None else manifest)
+    target = np.asarray(target, dtype=str)
+    names = trials[0].channel_names
+    data = [trial.motion for trial in trials]
+    times = [trial.times for trial in trials]
+    if as_frame:
+        data = _as_frames(data, names)
+    if return_X_y:
+        return data, target
+    groups = [trial.subject for trial in trials]
+    has_groups = any(g is not None for g in groups)
+    return Bunch(
+        data=data,
+        target=target,
+        groups=np.asarray(groups, dtype=str) if has_groups else None,
+        target_names=sorted(set(target.tolist())),
+        channel_names=names,
+        filenames=[trial.filename for trial in trials],
+        layout=used_layout,
+        times=times if time_column is not None else None,
+        sampling_rate=_sampling_rate(times) if time_column is not None else None,
+        unread=sorted(
+            [p for paths in unread.values() for p in paths]
+            + [_relative(p, root) for p in found["hidden"]],
+            key=_natural_key,
+        ),
+    )
+
+
+def _relative(path, root):
+    """``path`` relative to ``root``, with forward slashes."""
+    return path.relative_to(root).as_posix()
+
+
+def _check_options(
+    root,
+    *,
+    layout,
+    label_from,
+    label_regex,
+    manifest,
+    subject_from,
+    subject_regex,
+    header,
+):
+    """Refuse options that cannot go together; return the layout they imply.
+
+    ``subject_from="folder"`` is the ``"subject/class"`` layout.
+    """
     if not root.is_dir():
         raise ValueError(f"{root} is not a folder.")
     options = {"folder", "regex", "manifest"}
@@ -208,176 +319,130 @@ def read_trials(
                 f"subject_from='folder' is the layout 'subject/class', but "
                 f"layout={layout!r}."
             )
-        layout = "subject/class"
+        return "subject/class"
+    return layout
 
-    found = _walk(root)
-    unread = {}  # reason -> relative paths, for the warning
 
-    def rel(p):
-        return p.relative_to(root).as_posix()
+def _unread_of_walk(found, root):
+    """Reason -> relative paths of the walked entries that are never read."""
+    return {
+        "broken symbolic link(s)": [_relative(p, root) for p in found["broken"]],
+        "special file(s)": [_relative(p, root) for p in found["other"]],
+        "empty folder(s)": [_relative(p, root) + "/" for p in found["empty"]],
+        "symbolic link(s) to a folder or file read under its own name": [
+            _relative(p, root) for p in found["alias"]
+        ],
+        "symbolic link(s) leaving the root, not followed": [
+            _relative(p, root) for p in found["outside"]
+        ],
+    }
 
-    manifest_path = Path(manifest).resolve() if manifest is not None else None
-    files = [f for f in found["files"] if f.resolve() != manifest_path]
-    for link in found["broken"]:
-        if _matches(rel(link), pattern) and "manifest" not in (
-            label_from,
-            subject_from,
-        ):
-            raise ValueError(
-                f"{link} is a broken symbolic link (to {os.readlink(link)}); "
-                "remove it or restore its target."
-            )
-    unread["broken symbolic link(s)"] = [rel(p) for p in found["broken"]]
-    unread["special file(s)"] = [rel(p) for p in found["other"]]
-    unread["empty folder(s)"] = [rel(p) + "/" for p in found["empty"]]
-    unread["symbolic link(s) to a folder or file read under its own name"] = [
-        rel(p) for p in found["alias"]
-    ]
-    unread["symbolic link(s) leaving the root, not followed"] = [
-        rel(p) for p in found["outside"]
-    ]
 
+def _manifest_entries(manifest, root, files, encoding):
+    """The entries the manifest lists, and the files under ``root`` it does not.
+
+    Returns ``(entries, {reason: relative paths})``; an entry is ``(file,
+    label, subject, line)``.
+    """
+    entries = _read_manifest(manifest, root, encoding)
+    listed = {e[0].resolve() for e in entries}
+    left = [_relative(f, root) for f in files if f.resolve() not in listed]
+    return entries, {"file(s) not in the manifest": left}
+
+
+def _pattern_entries(files, root, pattern, label_from, layout):
+    """The entries of the files ``pattern`` chooses, in natural order.
+
+    With ``label_from="folder"`` the top-level files are left out (they are in
+    no class folder) and the rest must follow ``layout`` (detected for
+    ``"auto"``). Returns ``(entries, layout used or None, {reason: relative
+    paths left out})``.
+    """
+    chosen, other = _split_by_pattern(files, root, pattern)
+    left = {
+        f"file(s) not matching pattern {pattern!r}": [_relative(f, root) for f in other]
+    }
     used_layout = None
-    if manifest is not None and "manifest" in (label_from, subject_from):
-        entries = _read_manifest(manifest, root, encoding)
-        listed = {e[0].resolve() for e in entries}
-        unread["file(s) not in the manifest"] = [
-            rel(f) for f in files if f.resolve() not in listed
+    if label_from == "folder":
+        top = [f for f in chosen if f.parent == root]
+        left["file(s) at the top level, outside any class folder"] = [
+            _relative(f, root) for f in top
         ]
-        if label_from == "folder":
-            used_layout = "class"
-    else:
-        chosen = [f for f in files if _matches(rel(f), pattern)]
-        unread[f"file(s) not matching pattern {pattern!r}"] = [
-            rel(f) for f in files if not _matches(rel(f), pattern)
-        ]
-        if label_from == "folder":
-            top = [f for f in chosen if f.parent == root]
-            unread["file(s) at the top level, outside any class folder"] = [
-                rel(f) for f in top
-            ]
-            chosen = [f for f in chosen if f.parent != root]
-            if chosen:
-                parts = [f.relative_to(root).parts for f in chosen]
-                used_layout = (
-                    _detect_layout(parts, root) if layout == "auto" else layout
-                )
-                depth = 2 if used_layout == "subject/class" else 1
-                for f, p in zip(chosen, parts, strict=True):
-                    if len(p) - 1 != depth:
-                        raise ValueError(
-                            f"{f} is {len(p) - 1} folder(s) deep, but the layout "
-                            f"{used_layout!r} reads files {depth} folder(s) deep "
-                            f"({_LAYOUT_TREES[used_layout]}); pass another "
-                            "layout, or move the file."
-                        )
-                    if (
-                        used_layout == "class/subject_"
-                        and _subject_prefix(p[-1]) is None
-                    ):
-                        raise ValueError(
-                            f"{f}: the layout 'class/subject_' needs file names "
-                            "<subject>_<rest>, and this name has no '_' after a "
-                            "subject."
-                        )
-        chosen.sort(key=lambda f: _natural_key(rel(f)))
-        entries = [(f, None, None, None) for f in chosen]
-    if not entries:
-        left = "; ".join(
-            f"{len(paths)} {reason} ({', '.join(paths[:3])}"
-            f"{', ...' if len(paths) > 3 else ''})"
-            for reason, paths in unread.items()
-            if paths
-        )
-        raise ValueError(
-            f"{root} holds no trial file matching {pattern!r} for "
-            f"label_from={label_from!r}"
-            + (f"; not read: {left}" if left else "")
-            + (
-                ". Trials go in class folders: root/<class>/<file>"
-                if label_from == "folder"
-                else ""
-            )
-            + "."
-        )
-    n_hidden = len(found["hidden"])
-    _unread_warning(root, unread, n_hidden)
+        chosen = [f for f in chosen if f.parent != root]
+        if chosen:
+            used_layout = _layout_of(chosen, root, layout)
+    chosen.sort(key=lambda f: _natural_key(_relative(f, root)))
+    return [(f, None, None, None) for f in chosen], used_layout, left
 
-    data, target, groups, filenames, times = [], [], [], [], []
-    names0, reference = None, None
+
+def _no_trials_error(root, pattern, label_from, unread):
+    """The ValueError of a folder with no trial file, naming what was not read."""
+    left = "; ".join(
+        f"{len(paths)} {reason} ({', '.join(paths[:3])}"
+        f"{', ...' if len(paths) > 3 else ''})"
+        for reason, paths in unread.items()
+        if paths
+    )
+    return ValueError(
+        f"{root} holds no trial file matching {pattern!r} for "
+        f"label_from={label_from!r}"
+        + (f"; not read: {left}" if left else "")
+        + (
+            ". Trials go in class folders: root/<class>/<file>"
+            if label_from == "folder"
+            else ""
+        )
+        + "."
+    )
+
+
+class _Trial(NamedTuple):
+    """One trial read: its motion and where it came from."""
+
+    motion: np.ndarray
+    label: str
+    subject: str | None
+    filename: str
+    times: np.ndarray | None
+    channel_names: list | None
+
+
+def _read_entries(entries, root, manifest, origin, read):
+    """Read every entry in order into a :class:`_Trial`.
+
+    ``origin(file, relpath, label, subject)`` gives a trial's label and
+    subject, ``read(file, reference=...)`` its table; the first file's
+    channels are the reference of every other, and every trial must have as
+    many channels as the first.
+    """
+    trials, reference = [], None
     for file, m_label, m_subject, _ in entries:
-        relpath = rel(file) if file.is_relative_to(root) else str(file)
+        relpath = _relative(file, root) if file.is_relative_to(root) else str(file)
         if not file.is_file():
             raise ValueError(f"{manifest}: the listed file {file} does not exist.")
-        parts = Path(relpath).parts
-        if label_from == "folder":
-            label = parts[-2]
-        elif label_from == "regex":
-            label = _from_regex(label_regex, relpath, "label", file)
-        else:
-            label = m_label
-        if subject_from == "regex":
-            subject = _from_regex(subject_regex, relpath, "subject", file)
-        elif subject_from == "manifest":
-            subject = m_subject
-        elif used_layout == "subject/class" and label_from == "folder":
-            subject = parts[0]
-        elif used_layout == "class/subject_" and label_from == "folder":
-            subject = _subject_prefix(parts[-1])
-        else:
-            subject = None
-        motion, columns, stamps, time_name = _read_table(
-            file,
-            delimiter=delimiter,
-            header=header,
-            usecols=usecols,
-            comment=comment,
-            encoding=encoding,
-            time_column=time_column,
-            reference=reference,
-        )
-        if not data:
-            names0 = columns
+        label, subject = origin(file, relpath, m_label, m_subject)
+        motion, columns, stamps, time_name = read(file, reference=reference)
+        if reference is None:
             reference = (columns, time_name, file)
-        if data and motion.shape[1] != data[0].shape[1]:
+        elif motion.shape[1] != trials[0].motion.shape[1]:
             raise ValueError(
-                f"{file}: {motion.shape[1]} channels, but {filenames[0]} has "
-                f"{data[0].shape[1]}; every trial must have the same channels."
+                f"{file}: {motion.shape[1]} channels, but {trials[0].filename} has "
+                f"{trials[0].motion.shape[1]}; every trial must have the same "
+                "channels."
             )
-        data.append(motion)
-        target.append(label)
-        groups.append(subject)
-        filenames.append(str(file))
-        times.append(stamps)
+        trials.append(_Trial(motion, label, subject, str(file), stamps, columns))
+    return trials
 
-    _check_lookalike_labels(target, root if manifest is None else manifest)
-    target = np.asarray(target, dtype=str)
-    sampling_rate = None
-    if time_column is not None:
-        steps = np.concatenate([np.diff(t) for t in times])
-        if steps.size:
-            sampling_rate = float(1.0 / np.median(steps))
-    if as_frame:
-        import pandas as pd
 
-        cols = names0 or [f"channel_{j}" for j in range(data[0].shape[1])]
-        data = [pd.DataFrame(m, columns=cols) for m in data]
-    if return_X_y:
-        return data, target
-    has_groups = any(g is not None for g in groups)
-    return Bunch(
-        data=data,
-        target=target,
-        groups=np.asarray(groups, dtype=str) if has_groups else None,
-        target_names=sorted(set(target.tolist())),
-        channel_names=names0,
-        filenames=filenames,
-        layout=used_layout,
-        times=times if time_column is not None else None,
-        sampling_rate=sampling_rate,
-        unread=sorted(
-            [p for paths in unread.values() for p in paths]
-            + [rel(p) for p in found["hidden"]],
-            key=_natural_key,
-        ),
-    )
+def _sampling_rate(times):
+    """Hz from the median step of the time stamps of every trial, or None."""
+    steps = np.concatenate([np.diff(t) for t in times])
+    return float(1.0 / np.median(steps)) if steps.size else None
+
+
+def _as_frames(data, names):
+    """Every motion as a DataFrame whose columns are the channel names."""
+    import pandas as pd
+
+    cols = names or [f"channel_{j}" for j in range(data[0].shape[1])]
+    return [pd.DataFrame(m, columns=cols) for m in data]

@@ -7,6 +7,7 @@ nothing under the folder is dropped silently.
 """
 
 import fnmatch
+import os
 import re
 import warnings
 
@@ -104,6 +105,23 @@ def _matches(rel, pattern):
             fnmatch.fnmatchcase(rel, pattern)
         )
     return fnmatch.fnmatchcase(rel.rsplit("/", 1)[-1], pattern)
+
+
+def _refuse_broken_links(broken, root, pattern):
+    """Raise a ValueError naming the first broken link ``pattern`` would read."""
+    for link in broken:
+        if _matches(link.relative_to(root).as_posix(), pattern):
+            raise ValueError(
+                f"{link} is a broken symbolic link (to {os.readlink(link)}); "
+                "remove it or restore its target."
+            )
+
+
+def _split_by_pattern(files, root, pattern):
+    """``(the files pattern chooses, the others)``, each in the given order."""
+    chosen = [f for f in files if _matches(f.relative_to(root).as_posix(), pattern)]
+    taken = set(chosen)
+    return chosen, [f for f in files if f not in taken]
 
 
 def _unread_warning(root, groups, n_hidden, reader="read_trials"):
