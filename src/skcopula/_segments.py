@@ -22,6 +22,7 @@ from .marginals import _quantiles_validated
 __all__ = [
     "check_lags",
     "check_pyramid",
+    "check_pyramid_motions",
     "pyramid_blocks",
     "segment_bounds",
     "split_segments",
@@ -73,6 +74,29 @@ def check_lags(lags):
     if not values or len(set(values)) != len(values):
         dependence._check_lag(None, given=lags)  # raises the message for lags
     return tuple(dependence._check_lag(v, given=lags) for v in values)
+
+
+def check_pyramid_motions(motions, pyramid, velocity):
+    """Refuse, at fit, motions too short for the pyramid (and velocities).
+
+    Returns the motions the pyramid cuts: with their velocities if
+    ``velocity``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula._segments import check_pyramid_motions
+    >>> check_pyramid_motions(np.zeros((2, 9, 3)), (1, 2), velocity=True).shape
+    (2, 8, 6)
+    >>> check_pyramid_motions(np.zeros((2, 5, 3)), (1, 4), velocity=False)
+    Traceback (most recent call last):
+        ...
+    ValueError: pyramid level 4 needs motions of at least 8 frames (two per segment); the shortest motion has 5. Use fewer levels or more re-sampled points.
+    """
+    if velocity:
+        motions = with_velocity(motions)
+    split_segments(motions, max(pyramid))
+    return motions
 
 
 def segment_bounds(n_frames, n_segments):

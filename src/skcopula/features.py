@@ -26,13 +26,13 @@ from ._persistence import VersionedPickleMixin
 from ._segments import (
     check_lags,
     check_pyramid,
+    check_pyramid_motions,
     pyramid_blocks,
     segment_bounds,
 )
 from ._sequences import channel_names, motion_lengths, validate_motions
 from .dependence import check_measures, lag_frames
 from .marginals import quantile_levels
-from .matrices import _check_lengths
 
 __all__ = ["DependenceFeatures"]
 
@@ -171,7 +171,7 @@ class DependenceFeatures(
         measures, pyramid, n_quantiles, lags, time_channel, velocity = self._settings()
         motions = validate_motions(self, X, reset=True)
         # Fail early on motions too short for the pyramid (or the lags below).
-        motions = _check_lengths(motions, pyramid, velocity)
+        motions = check_pyramid_motions(motions, pyramid, velocity)
         if lags is not None:
             for length in np.unique(motion_lengths(motions)):
                 for level in pyramid:

@@ -20,28 +20,15 @@ from ._compat import Interval, MotionInputMixin, _fit_context
 from ._persistence import VersionedPickleMixin
 from ._segments import (
     check_pyramid,
+    check_pyramid_motions,
     map_chunks,
     pyramid_blocks,
-    split_segments,
-    with_velocity,
 )
 from ._sequences import validate_motions
 from .dependence import check_measures
 from .distances import shrink
 
 __all__ = ["CopulaMatrices", "MarginalQuantiles"]
-
-
-def _check_lengths(motions, pyramid, velocity):
-    """Refuse, at fit, motions too short for the pyramid (and velocities).
-
-    Returns the motions the pyramid cuts: with their velocities if
-    ``velocity``.
-    """
-    if velocity:
-        motions = with_velocity(motions)
-    split_segments(motions, max(pyramid))
-    return motions
 
 
 class CopulaMatrices(
@@ -154,7 +141,7 @@ class CopulaMatrices(
         measures = check_measures(self.measure)
         pyramid = check_pyramid(self.pyramid)
         motions = validate_motions(self, X, reset=True)
-        _check_lengths(motions, pyramid, self.velocity)
+        check_pyramid_motions(motions, pyramid, self.velocity)
         self.measures_, self.pyramid_ = measures, pyramid
         self.time_channel_, self.velocity_ = (
             bool(self.time_channel),
@@ -295,7 +282,7 @@ class MarginalQuantiles(
         """
         pyramid = check_pyramid(self.pyramid)
         motions = validate_motions(self, X, reset=True)
-        _check_lengths(motions, pyramid, self.velocity)
+        check_pyramid_motions(motions, pyramid, self.velocity)
         q = self._quantiles(motions, pyramid, self.n_quantiles, self.velocity)
         spread = q.transpose(2, 0, 1, 3).reshape(q.shape[2], -1).std(axis=1)
         self.scale_ = np.where(spread > 1e-12, spread, 1.0)
