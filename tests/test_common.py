@@ -399,22 +399,34 @@ def _layer(module):
     raise AssertionError(f"module skcopula.{module} is in no layer")
 
 
-def _imports(path, package):
+def _imported_names(path, package):
+    """``(line, module, name, whether the import names a module)`` of every
+    ``from ... import`` of skcopula; ``module`` is relative to the package."""
     import ast
 
-    deps = set()
+    names = []
     for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-        if isinstance(node, ast.ImportFrom) and node.level:
+        if not isinstance(node, ast.ImportFrom):
+            continue
+        if node.level:
             parts = package.split(".")[: len(package.split(".")) - node.level + 1]
-            if node.module:
-                deps.add(".".join(parts + [node.module]))
-            else:
-                deps.update(".".join(parts + [a.name]) for a in node.names)
-        elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith(
-            "skcopula."
-        ):
-            deps.add(node.module)
-    return {d.removeprefix("skcopula").lstrip(".") for d in deps} - {""}
+            base = ".".join(parts + ([node.module] if node.module else []))
+        elif (node.module or "").startswith("skcopula."):
+            base = node.module
+        else:
+            continue
+        base = base.removeprefix("skcopula").lstrip(".")
+        for alias in node.names:
+            names.append((node.lineno, base, alias.name, node.module is not None))
+    return names
+
+
+def _imports(path, package):
+    """The skcopula modules a file imports from (relative to the package)."""
+    return {
+        base if has_module else ".".join(filter(None, (base, name)))
+        for _, base, name, has_module in _imported_names(path, package)
+    } - {""}
 
 
 def test_import_graph_follows_the_layers():
@@ -442,6 +454,58 @@ def test_import_graph_follows_the_layers():
                 upward.append((module, dep))
     assert upward == []
     assert "features" not in _imports(root / "classification.py", "skcopula")
+
+
+def _private_imports(root):
+    """``file:line imports name`` of every private import across top-level modules.
+
+    A private import is an underscore name (or module) of another top-level
+    module of layer 3 or above (estimators, glue, experiments).
+    """
+    found = []
+    for path in sorted(root.rglob("*.py")):
+        rel = path.relative_to(root).with_suffix("")
+        module = ".".join(rel.parts).removesuffix("__init__").rstrip(".")
+        package = ".".join(["skcopula", *rel.parts[:-1]])
+        me = module.split(".")[0] or "__init__"
+        for line, base, name, _ in _imported_names(path, package):
+            dotted = ".".join(filter(None, (base, name)))
+            top, *rest = dotted.split(".")
+            private = [p for p in rest if p.startswith("_") and not p.startswith("__")]
+            if top != me and private and _layer(top) >= 3:
+                found.append(f"{rel.as_posix()}.py:{line} imports {dotted}")
+    return found
+
+
+def test_no_private_imports_from_estimators_or_glue():
+    """No module imports a private name of another estimator or glue module:
+    helpers that several estimators share live in the layers below."""
+    from pathlib import Path
+
+    import skcopula
+
+    assert _private_imports(Path(skcopula.__file__).parent) == []
+
+
+def test_private_import_check_finds_what_it_must(tmp_path):
+    """Private names of estimators and private glue modules are found; private
+    names of lower layers and imports inside one package are not."""
+    (tmp_path / "baselines").mkdir()
+    (tmp_path / "classification.py").write_text(
+        "from .nearest import _x, y\nfrom ._sequences import _z\n"
+        "from .dependence import _chunks\n",
+        encoding="utf-8",
+    )
+    (tmp_path / "persistence.py").write_text(
+        "def f():\n    from .datasets._loading import A\n", encoding="utf-8"
+    )
+    (tmp_path / "baselines" / "gmm.py").write_text(
+        "from ._base import _segment_means\n", encoding="utf-8"
+    )
+    assert _private_imports(tmp_path) == [
+        "classification.py:1 imports nearest._x",
+        "persistence.py:2 imports datasets._loading.A",
+    ]
 
 
 def _frames(X, names):

@@ -25,6 +25,7 @@ __all__ = [
     "channel_names",
     "check_motions",
     "check_sequence_labels",
+    "encode_known_labels",
     "encode_sequence_labels",
     "mark_time_major",
     "motion_lengths",
@@ -713,3 +714,46 @@ def encode_sequence_labels(estimator, y, n_motions):
             "needed to recognise anything."
         )
     return encoder.classes_, y_encoded
+
+
+def encode_known_labels(classes, y, n_motions):
+    """Validated labels as indices into the fitted ``classes``; no new label.
+
+    Parameters
+    ----------
+    classes : ndarray of shape (n_classes,)
+        The sorted ``classes_`` of a fitted estimator.
+    y : array-like of shape (n_motions,)
+        Class labels.
+    n_motions : int
+        Number of motions.
+
+    Returns
+    -------
+    y_encoded : ndarray of shape (n_motions,)
+        Indices into ``classes``.
+
+    Raises
+    ------
+    ValueError
+        The errors of :func:`check_sequence_labels`, and for a label that is
+        not one of ``classes``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> encode_known_labels(np.array(["a", "b"]), ["b", "a"], 2).tolist()
+    [1, 0]
+    >>> encode_known_labels(np.array(["a", "b"]), ["c", "a"], 2)
+    Traceback (most recent call last):
+        ...
+    ValueError: y holds labels that are not classes of the fitted estimator: ['c'].
+    """
+    y = check_sequence_labels(y, n_motions)
+    unknown = ~np.isin(y, classes)
+    if unknown.any():
+        raise ValueError(
+            f"y holds labels that are not classes of the fitted estimator: "
+            f"{sorted(set(np.asarray(y)[unknown].tolist()), key=repr)!r}."
+        )
+    return np.searchsorted(classes, y)

@@ -18,19 +18,16 @@ from sklearn.utils.validation import check_is_fitted
 
 from ._compat import Interval, MotionInputMixin, StrOptions, _fit_context
 from ._segments import map_chunks
-from ._sequences import motion_slices, validate_motions
+from ._sequences import encode_sequence_labels, motion_slices, validate_motions
 from .dependence import MEASURES, _dependence_validated
 from .distances import _check_t, template_thresholds, tnorm_distances
-from .nearest import (
-    TemplateClassifierMixin,
-    _class_weights,
-    _encode_labels,
-    _training_leave_one_out,
-)
+from .nearest import TemplateClassifierMixin
 from .rejection import OpenSetMixin, model_can_reject
 from .templates import (
+    class_weights,
     nearest_labels,
     resolve_unknown_label,
+    training_leave_one_out_distances,
     weighted_templates,
 )
 
@@ -193,8 +190,8 @@ class CopulaTemplateClassifier(
             The fitted classifier.
         """
         matrices = self._matrices(X, reset=True)
-        y_encoded = _encode_labels(self, y, len(matrices))
-        weights = _class_weights(sample_weight, y_encoded, self.classes_)
+        self.classes_, y_encoded = encode_sequence_labels(self, y, len(matrices))
+        weights = class_weights(sample_weight, y_encoded, self.classes_)
         self.measure_, self.t_ = self.measure, _check_t(self.t)
         self.alpha_ = None if self.alpha is None else float(self.alpha)
         self.unknown_label_ = resolve_unknown_label(
@@ -302,8 +299,8 @@ class CopulaTemplateClassifier(
             ``inf`` for the only motion of positive weight of its class.
         """
         check_is_fitted(self)
-        return _training_leave_one_out(
-            self,
+        return training_leave_one_out_distances(
+            self.classes_,
             self._matrices(X, reset=False)[:, np.newaxis],
             y,
             sample_weight,

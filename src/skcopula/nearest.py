@@ -38,10 +38,15 @@ from ._compat import (
     through_steps,
 )
 from ._persistence import VersionedPickleMixin
-from ._sequences import check_sequence_labels, encode_sequence_labels
+from ._sequences import encode_sequence_labels
 from .distances import EIGEN_FLOOR, METRICS, _check_t, _weights
 from .exceptions import DegenerateModelWarning
-from .templates import class_templates, leave_one_out_distances, nearest_labels
+from .templates import (
+    class_templates,
+    class_weights,
+    nearest_labels,
+    training_leave_one_out_distances,
+)
 
 __all__ = [
     "DistanceFusion",
@@ -125,52 +130,6 @@ class TemplateClassifierMixin(VersionedPickleMixin, ClassifierMixin, Transformer
         labels : ndarray of shape (n_motions,)
         """
         return nearest_labels(self._distances(X), self.classes_)
-
-
-def _encode_labels(estimator, y, n):
-    """Set ``classes_``; return the encoded labels (two classes or more)."""
-    estimator.classes_, y_encoded = encode_sequence_labels(estimator, y, n)
-    return y_encoded
-
-
-def _class_weights(sample_weight, y_encoded, classes):
-    """Validated weights; every class needs a positive total."""
-    weights = _check_sample_weight(
-        sample_weight, np.empty(len(y_encoded)), ensure_non_negative=True
-    )
-    totals = np.bincount(y_encoded, weights=weights, minlength=len(classes))
-    if np.any(totals <= 0):
-        raise ValueError(
-            f"sample_weight sums to zero for class(es) {classes[totals <= 0].tolist()}; "
-            "every class needs a positive total weight to have a template."
-        )
-    return weights
-
-
-def _encode_known(estimator, y, n):
-    """Encode labels of a training set with the fitted ``classes_``."""
-    y = check_sequence_labels(y, n)
-    unknown = ~np.isin(y, estimator.classes_)
-    if unknown.any():
-        raise ValueError(
-            f"y holds labels that are not classes of the fitted estimator: "
-            f"{sorted(set(np.asarray(y)[unknown].tolist()), key=repr)!r}."
-        )
-    return np.searchsorted(estimator.classes_, y)
-
-
-def _training_leave_one_out(estimator, values, y, sample_weight, **distance):
-    """Leave-one-out distances of a fitted template estimator's training blocks.
-
-    ``y`` is encoded with the fitted ``classes_``, ``sample_weight`` checked
-    as in ``fit``; ``distance`` holds the ``metric``, ``t`` and
-    ``block_weights`` of :func:`~skcopula.templates.leave_one_out_distances`.
-    """
-    y_encoded = _encode_known(estimator, y, values.shape[0])
-    weights = _class_weights(sample_weight, y_encoded, estimator.classes_)
-    return leave_one_out_distances(
-        values, y_encoded, len(estimator.classes_), weights, **distance
-    )
 
 
 class NearestTemplate(TemplateClassifierMixin, BaseEstimator):
@@ -316,8 +275,8 @@ class NearestTemplate(TemplateClassifierMixin, BaseEstimator):
         self : NearestTemplate
         """
         X = self._stack(X, reset=True)
-        y_encoded = _encode_labels(self, y, X.shape[0])
-        weights = _class_weights(sample_weight, y_encoded, self.classes_)
+        self.classes_, y_encoded = encode_sequence_labels(self, y, X.shape[0])
+        weights = class_weights(sample_weight, y_encoded, self.classes_)
         self.metric_, self.t_ = self.metric, _check_t(self.t)
         self.block_weights_ = _weights(self.block_weights, X.shape[1], "block_weights")
         self._check_spd(X)
@@ -355,8 +314,8 @@ class NearestTemplate(TemplateClassifierMixin, BaseEstimator):
             ``inf`` for the only sample of positive weight of its class.
         """
         check_is_fitted(self)
-        return _training_leave_one_out(
-            self,
+        return training_leave_one_out_distances(
+            self.classes_,
             self._stack(X, reset=False),
             y,
             sample_weight,

@@ -28,7 +28,7 @@ from functools import cache
 from pathlib import Path
 
 from ._atomic import write_atomic
-from .datasets._loading import READING_OPTIONS
+from .datasets import READING_OPTIONS
 
 __all__ = ["load_model", "save_model", "trusted_types"]
 

@@ -12,12 +12,14 @@ from numbers import Integral, Real
 
 import numpy as np
 
-from ._compat import shown
+from ._compat import _check_sample_weight, shown
 from ._segments import check_pyramid
+from ._sequences import encode_known_labels
 from .distances import METRICS, _weights, arithmetic_mean
 
 __all__ = [
     "class_templates",
+    "class_weights",
     "labels_dtype",
     "leave_one_out_distances",
     "nearest_labels",
@@ -25,6 +27,7 @@ __all__ = [
     "with_unknown",
     "pyramid_weights",
     "resolve_unknown_label",
+    "training_leave_one_out_distances",
     "weighted_templates",
 ]
 
@@ -109,6 +112,103 @@ def class_templates(
         for b in range(values.shape[1]):
             out[k, b] = mean(values[idx, b], weights[idx])
     return out
+
+
+def class_weights(sample_weight, y_encoded, classes):
+    """Validated template weights; every class needs a positive total.
+
+    Parameters
+    ----------
+    sample_weight : array-like of shape (n_motions,) or None
+        Non-negative weight of every motion in its class template; None
+        weighs all motions equally.
+    y_encoded : ndarray of shape (n_motions,)
+        Class index of every motion.
+    classes : ndarray of shape (n_classes,)
+        The class labels (named in the message).
+
+    Returns
+    -------
+    weights : ndarray of shape (n_motions,)
+
+    Raises
+    ------
+    ValueError
+        If a weight is negative, or the weights of a class sum to zero (it
+        would have no template).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.templates import class_weights
+    >>> class_weights(None, np.array([0, 1, 1]), np.array(["a", "b"])).tolist()
+    [1.0, 1.0, 1.0]
+    >>> class_weights([1.0, 0.0, 0.0], np.array([0, 1, 1]), np.array(["a", "b"]))
+    Traceback (most recent call last):
+        ...
+    ValueError: sample_weight sums to zero for class(es) ['b']; every class needs a positive total weight to have a template.
+    """
+    weights = _check_sample_weight(
+        sample_weight, np.empty(len(y_encoded)), ensure_non_negative=True
+    )
+    totals = np.bincount(y_encoded, weights=weights, minlength=len(classes))
+    if np.any(totals <= 0):
+        raise ValueError(
+            f"sample_weight sums to zero for class(es) {classes[totals <= 0].tolist()}; "
+            "every class needs a positive total weight to have a template."
+        )
+    return weights
+
+
+def training_leave_one_out_distances(
+    classes, values, y, sample_weight=None, *, metric, t, block_weights
+):
+    """Leave-one-out distances of a fitted template estimator's training blocks.
+
+    ``y`` is encoded with the fitted ``classes`` (a label outside them is
+    refused), ``sample_weight`` checked as in ``fit``
+    (:func:`class_weights`); then :func:`leave_one_out_distances`.
+
+    Parameters
+    ----------
+    classes : ndarray of shape (n_classes,)
+        The fitted ``classes_``.
+    values : ndarray of shape (n_motions, n_blocks, ...)
+        The training blocks.
+    y : array-like of shape (n_motions,)
+        Their labels.
+    sample_weight : array-like of shape (n_motions,), default=None
+        The weights of ``fit``.
+    metric, t, block_weights
+        Those of :func:`leave_one_out_distances`.
+
+    Returns
+    -------
+    distances : ndarray of shape (n_motions,)
+        ``inf`` for the only motion of positive weight of its class.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.templates import training_leave_one_out_distances
+    >>> values = np.array([[[0.0]], [[2.0]], [[5.0]]])[:, np.newaxis]
+    >>> training_leave_one_out_distances(
+    ...     np.array(["a", "b"]), values, ["a", "a", "b"], None,
+    ...     metric="tnorm", t=2, block_weights=np.ones(1),
+    ... ).tolist()
+    [2.0, 2.0, inf]
+    """
+    y_encoded = encode_known_labels(classes, y, values.shape[0])
+    weights = class_weights(sample_weight, y_encoded, classes)
+    return leave_one_out_distances(
+        values,
+        y_encoded,
+        len(classes),
+        weights,
+        metric=metric,
+        t=t,
+        block_weights=block_weights,
+    )
 
 
 def leave_one_out_distances(

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .._atomic import temporary_path, write_all, write_atomic
-from ..datasets._loading import READING_OPTIONS
+from ..datasets import READING_OPTIONS
 from ..exceptions import UnreadFilesWarning
 from .registry import available_methods, get_method, make_method
 from .runner import PAPER_METHOD, PROTOCOLS, default_methods, run_benchmark
