@@ -153,22 +153,10 @@ class OpenSetClassifier(
     every class, lower being closer: the distances of a template classifier
     (its ``transform``), or minus ``decision_function`` otherwise. A motion
     is recognised as the class of its least score, and rejected (given
-    ``unknown_label_``) when that score exceeds the class's threshold.
-
-    The thresholds come from *held-out* scores of the training motions, the
-    score of every training motion to its own class by a model that did not
-    see it, so that about ``reject_rate`` of the motions of known classes
-    are rejected. For distances (the ``"scale"`` rule) every class has a
-    *scale*, the median of its held-out scores (of all classes' scores
-    pooled when it has fewer than ``min_class_size``); the held-out scores
-    divided by their class's scale are pooled, and the threshold of a class
-    is the ``1 - reject_rate`` quantile of them (Weibull's plotting
-    position) times its scale. For signed scores, whose zero means nothing
-    (the ``"location"`` rule), every class has a *location*, the median of
-    its held-out scores, and the threshold is that location plus the
-    pooled quantile of the scores' deviations from their class's location.
-    Each class thus gets a threshold of its own, while the rate is
-    estimated on every held-out score at once (see Notes).
+    ``unknown_label_``) when that score exceeds the class's threshold. The
+    thresholds are set on *held-out* scores of the training motions (each
+    to its own class, by a model that did not see it), one per class, so
+    that about ``reject_rate`` of the motions of known classes are rejected.
 
     Parameters
     ----------
@@ -239,69 +227,36 @@ class OpenSetClassifier(
 
     Notes
     -----
-    Held-out scores. When the final estimator has
-    ``leave_one_out_unknown_distances(Z, y)`` and ``unknown_distances(Z)``
-    (:class:`~skcopula.CopulaRecognizer`), the held-out scores are the
-    former and a motion's class is still that of its least class score,
-    but the score compared with the threshold is its ``unknown_distances``
-    to that class: the model chooses what it thresholds, on one scale for
-    training and new motions. Otherwise, when the final estimator has
-    ``leave_one_out_distances(Z, y, sample_weight=None)`` (template
-    classifiers: the distance of every training motion to its class template
-    rebuilt without it, ``inf`` for a class of one motion), they are those,
-    with ``Z`` the motions transformed by the steps before it. Otherwise an
-    inner :class:`~sklearn.model_selection.StratifiedKFold` with
-    ``min(cv, n)`` folds, ``n`` the size of the smallest class of at least
-    two motions, refits a clone of the estimator and scores every held-out
-    motion against its own class; the motions of a class of one motion get
-    no held-out score. Medians and quantiles are unweighted.
+    Held-out scores: ``leave_one_out_unknown_distances(Z, y)`` when the
+    final estimator has it and ``unknown_distances(Z)``
+    (:class:`~skcopula.CopulaRecognizer`; the latter is then the score
+    compared with the threshold); else ``leave_one_out_distances(Z, y,
+    sample_weight=None)`` (template classifiers), ``Z`` the motions
+    transformed by the steps before it; else an inner
+    :class:`~sklearn.model_selection.StratifiedKFold` of ``min(cv, n)``
+    folds, ``n`` the size of the smallest class of two motions or more,
+    scoring every held-out motion against its own class. A class of one
+    motion has no held-out score. Medians and quantiles are unweighted.
 
-    Why scales, one pooled quantile, and Weibull's position. The ``1 -
-    reject_rate`` quantile of a class's own few held-out scores
-    under-estimates its tail: with ``n`` scores a new motion exceeds their
-    maximum with probability ``1 / (n + 1)``, 17% for five. Pooling the
-    scaled scores of all classes gives enough of them, and the quantile at
-    position ``p (n + 1)`` of ``n`` sorted scores (``numpy.quantile(...,
-    method="weibull")``, ``p = 1 - reject_rate``) is exceeded by a new score
-    with probability exactly ``1 - p`` when the scores are exchangeable
-    (numpy's default position ``p (n - 1) + 1`` is exceeded with
-    probability ``(n (1 - p) + p) / (n + 1)``, 9.3% for ``p = 0.95`` and
-    ``n = 20``). Measured with ``benchmarks/bench_openset.py`` on held-out
-    classes of seven public recordings (training on one part in four,
-    five to twenty motions per class), per-class quantiles of their own
-    scores at ``reject_rate=0.05`` rejected up to 15% of the known test
-    motions (four splits) and this rule 4.2-7.1% (12 splits). It assumes
-    that the classes' held-out scores differ in scale more than in shape.
+    The scale rule: with ``s_k`` the median of class ``k``'s held-out scores
+    (of all classes' when it has fewer than ``min_class_size``), the
+    threshold is ``q s_k``, ``q`` the ``1 - reject_rate`` quantile of every
+    held-out score divided by its class's scale, at Weibull's position
+    (``numpy.quantile(..., method="weibull")``). The location rule: with
+    ``m_k`` the class's median and ``d`` the median of ``|s - m_k|`` over
+    every held-out score ``s``, the threshold is ``m_k + q d``, ``q`` the
+    same quantile of every ``(s - m_k) / d``; :meth:`unknown_score` is then
+    ``1 + (s - threshold) / d``.
 
-    The location rule. A decision score has no natural zero: a constant
-    added to every class's decision changes nothing, but would change every
-    ratio to a scale. With ``m_k`` the median of class ``k``'s held-out
-    scores (of all when it has fewer than ``min_class_size``) and ``d`` the
-    median of ``|s - m_k|`` over every held-out score ``s`` of every class,
-    the threshold is ``m_k + q d``, ``q`` the ``1 - reject_rate`` quantile
-    (Weibull's position) of every ``(s - m_k) / d``; :meth:`unknown_score`
-    is ``1 + (s - threshold) / d``. A median of five scores is a steadier
-    estimate of a class's centre than of its scale from an arbitrary zero:
-    on the seven recordings of ``benchmarks/bench_openset.py``,
-    :class:`~skcopula.CopulaRecognizer`'s decisions at ``reject_rate=0.05``
-    rejected 1.9-9.0% of the known test motions with this rule and
-    2.4-11.2% with the scale rule.
-
-    One training motion per class. When no class has a held-out score, the
+    With no held-out score at all (one training motion per class), the
     threshold of class ``k`` is the least score of its training motions to
-    any *other* class: for a template classifier the distance from template
-    ``k`` to the nearest other template (the rule of the learned
-    thresholds, formerly ``CopulaTemplateClassifier(alpha="learned")``).
-    This fallback does not depend on ``reject_rate`` (except that 0 still
-    rejects nothing). When
-    every class has fewer than ``min_class_size`` held-out scores the rule
-    above is the quantile of all of them pooled.
+    any *other* class (for a template classifier, the distance from its
+    template to the nearest other one), whatever ``reject_rate`` above 0.
 
-    Predictions. The class of a motion is the class of its least score,
-    which is the wrapped classifier's ``predict`` for template classifiers
-    and for classifiers predicting the largest ``decision_function``; a
-    rejection the wrapped classifier does itself (e.g. its own ``alpha``)
-    is not used.
+    The class of a motion is that of its least score: the wrapped
+    classifier's ``predict`` for template classifiers and for classifiers
+    predicting the largest ``decision_function``. A rejection the wrapped
+    classifier does itself (e.g. its own ``alpha``) is not used.
 
     Examples
     --------

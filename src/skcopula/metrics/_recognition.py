@@ -182,6 +182,36 @@ def recognised_accuracy(y_true, y_pred, *, unknown_label=None, sample_weight=Non
     return _mean(y_true[kept] == y_pred[kept], weights[kept])
 
 
+#: The parameters of the open-set metrics of predicted labels, shared by
+#: their docstrings (``{open_set_parameters}``).
+_OPEN_SET_PARAMETERS = """\
+y_true : array-like of shape (n_motions,)
+    True labels, including those of classes never trained.
+y_pred : array-like of shape (n_motions,)
+    Predicted labels.
+known_classes : array-like
+    The classes the estimator was trained on (its ``classes_``).
+unknown_label : object
+    The label of a rejected motion.
+sample_weight : array-like of shape (n_motions,), default=None
+    Weights of the motions."""
+
+
+def _open_set_parameters(func):
+    """Write the shared open-set parameters into ``func``'s docstring.
+
+    The fragment takes the indentation of the placeholder's line (docstrings
+    are dedented by the compiler from Python 3.13).
+    """
+    doc = func.__doc__
+    line = next(x for x in doc.splitlines() if "{open_set_parameters}" in x)
+    indent = line[: len(line) - len(line.lstrip())]
+    text = _OPEN_SET_PARAMETERS.replace("\n", "\n" + indent)
+    func.__doc__ = doc.replace("{open_set_parameters}", text)
+    return func
+
+
+@_open_set_parameters
 def open_set_accuracy(
     y_true, y_pred, *, known_classes, unknown_label, sample_weight=None
 ):
@@ -193,16 +223,7 @@ def open_set_accuracy(
 
     Parameters
     ----------
-    y_true : array-like of shape (n_motions,)
-        True labels, including those of the classes never trained.
-    y_pred : array-like of shape (n_motions,)
-        Predicted labels.
-    known_classes : array-like
-        The classes the estimator was trained on (its ``classes_``).
-    unknown_label : object
-        The label of a rejected motion.
-    sample_weight : array-like of shape (n_motions,), default=None
-        Weights of the motions.
+    {open_set_parameters}
 
     Returns
     -------
@@ -230,6 +251,7 @@ def _known_mask(y_true, known_classes):
     return np.isin(y_true.astype(object), known_classes)
 
 
+@_open_set_parameters
 def known_rejection_rate(
     y_true, y_pred, *, known_classes, unknown_label, sample_weight=None
 ):
@@ -241,16 +263,7 @@ def known_rejection_rate(
 
     Parameters
     ----------
-    y_true : array-like of shape (n_motions,)
-        True labels, including those of classes never trained.
-    y_pred : array-like of shape (n_motions,)
-        Predicted labels.
-    known_classes : array-like
-        The classes the estimator was trained on (its ``classes_``).
-    unknown_label : object
-        The label of a rejected motion.
-    sample_weight : array-like of shape (n_motions,), default=None
-        Weights of the motions.
+    {open_set_parameters}
 
     Returns
     -------
@@ -274,23 +287,18 @@ def known_rejection_rate(
     )
 
 
+@_open_set_parameters
 def unknown_rejection_rate(
     y_true, y_pred, *, known_classes, unknown_label, sample_weight=None
 ):
     """Fraction of the motions of unknown classes that are rejected.
 
+    The detection rate of the rejection: the motions it should reject and
+    does, measured on test motions of classes held out of training.
+
     Parameters
     ----------
-    y_true : array-like of shape (n_motions,)
-        True labels, including those of classes never trained.
-    y_pred : array-like of shape (n_motions,)
-        Predicted labels.
-    known_classes : array-like
-        The classes the estimator was trained on (its ``classes_``).
-    unknown_label : object
-        The label of a rejected motion.
-    sample_weight : array-like of shape (n_motions,), default=None
-        Weights of the motions.
+    {open_set_parameters}
 
     Returns
     -------
