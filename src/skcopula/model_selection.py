@@ -162,7 +162,26 @@ def _train_masks(y_encoded, n_classes, n_splits, n_train, shuffle, rng):
         yield mask
 
 
-class InvertedStratifiedKFold(BaseCrossValidator):
+class _FixedSplits(BaseCrossValidator):
+    """A splitter whose number of splits is its ``n_splits``, whatever the data."""
+
+    def get_n_splits(self, X=None, y=None, groups=None):
+        """Return the number of splits, ``n_splits``.
+
+        Parameters
+        ----------
+        X, y, groups : object, default=None
+            Ignored, exist for API compatibility.
+
+        Returns
+        -------
+        n_splits : int
+            The number of splits.
+        """
+        return self.n_splits
+
+
+class InvertedStratifiedKFold(_FixedSplits):
     """Stratified k-fold with train and test swapped: one part trains.
 
     The paper's protocol (Section IV.B): the motions of every class are
@@ -281,23 +300,8 @@ class InvertedStratifiedKFold(BaseCrossValidator):
         ):
             yield indices[mask], indices[~mask]
 
-    def get_n_splits(self, X=None, y=None, groups=None):
-        """Return the number of splits, ``n_splits``.
 
-        Parameters
-        ----------
-        X, y, groups : object, default=None
-            Ignored, exist for API compatibility.
-
-        Returns
-        -------
-        n_splits : int
-            The number of splits.
-        """
-        return self.n_splits
-
-
-class HeldOutClassSplit(BaseCrossValidator):
+class HeldOutClassSplit(_FixedSplits):
     """Open-set protocol: some classes never train and must be rejected.
 
     In split ``i``, ``n_unknown_classes`` classes are held out: none of their
@@ -412,18 +416,3 @@ class HeldOutClassSplit(BaseCrossValidator):
             unknown = order[(i * u + np.arange(u)) % classes.size]
             mask &= ~np.isin(y_encoded, unknown)
             yield indices[mask], indices[~mask]
-
-    def get_n_splits(self, X=None, y=None, groups=None):
-        """Return the number of splits, ``n_splits``.
-
-        Parameters
-        ----------
-        X, y, groups : object, default=None
-            Ignored, exist for API compatibility.
-
-        Returns
-        -------
-        n_splits : int
-            The number of splits.
-        """
-        return self.n_splits
