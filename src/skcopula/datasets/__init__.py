@@ -3,7 +3,8 @@ public-archive fetchers."""
 
 from ._fetchers import UEA_BASE_URL, fetch_uea, get_data_home
 from ._generator import CHANNELS, GRASPS, IN_HAND_MANIPULATIONS, make_hand_motions
-from ._loading import READING_OPTIONS, load_dataset, read_recordings
+from ._loading import READING_OPTIONS, load_dataset
+from ._recordings import read_recordings
 from ._streams import make_stream, read_annotated_recording, read_events
 from ._trials import read_trials
 from ._ts import read_ts

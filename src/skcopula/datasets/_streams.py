@@ -284,7 +284,7 @@ def read_annotated_recording(
     >>> rec.data.shape, rec.events.label.tolist()
     ((20, 2), ['wave'])
     """
-    from ._loading import read_recordings
+    from ._recordings import read_recordings
 
     if not Path(recording).is_file():
         raise ValueError(f"{recording}: no such recording file.")

@@ -1,4 +1,4 @@
-"""Tests of read_recordings (skcopula.datasets._loading).
+"""Tests of read_recordings (skcopula.datasets._recordings).
 
 Unlabelled files, every one accounted for.
 """
