@@ -16,6 +16,7 @@ from skcopula.recognizer import (
     EXPERTS,
     VIEWS,
     CopulaRecognizer,
+    View,
     loo_ridge,
     serial_lags,
 )
@@ -195,7 +196,7 @@ def test_recognizer_experts_pool(experts):
 
 def test_pool_weights_favour_the_expert_that_held_out_well():
     """Least held-out log-loss: a decision of noise gets less weight than a true one."""
-    from skcopula.recognizer import _pool_weights
+    from skcopula.recognizer._pool import _pool_weights
 
     rng = np.random.default_rng(0)
     y = np.repeat(np.arange(3), 30)
@@ -332,16 +333,18 @@ def test_recognizer_not_fitted_raises():
 @pytest.mark.parametrize(
     ("params", "match"),
     [
-        ({"n_points": 4}, "n_points must be an integer >= 5"),
-        ({"n_points": 64.0}, "n_points must be an integer >= 5"),
-        ({"cutoff": 1.5}, "cutoff must be None or a fraction"),
+        ({"n_points": 4}, r"'n_points' parameter .* int in the range \[5, inf\)"),
+        ({"n_points": 64.0}, r"'n_points' parameter .* int in the range \[5, inf\)"),
+        ({"cutoff": 1.5}, r"'cutoff' parameter .* range \(0.0, 1.0\) or None"),
         ({"views": ("dependence", "kendall")}, "views must be a non-empty"),
         ({"views": ()}, "views must be a non-empty"),
         ({"views": ("lagged", "lagged")}, "views must be a non-empty"),
         ({"experts": ("svm",)}, "experts must be a non-empty"),
         ({"reject_rate": 1.0}, "reject_rate must be None or in"),
-        ({"random_state": -1}, "random_state must be None, a non-negative int"),
-        ({"random_state": "seed"}, "random_state must be None, a non-negative int"),
+        ({"reject_rate": "5%"}, "'reject_rate' parameter .* 'float' or None"),
+        ({"random_state": -1}, "'random_state' parameter .* int in the range"),
+        ({"random_state": "seed"}, "'random_state' parameter .*RandomState' or None"),
+        ({"views": 3}, "'views' parameter .* 'str'"),
         ({"alphas": [1.0, -1.0]}, "alphas must be a non-empty sequence of positive"),
         ({"alphas": []}, "alphas must be a non-empty sequence of positive"),
     ],
@@ -351,6 +354,41 @@ def test_recognizer_invalid_parameters_raise(params, match):
     X, y = _data()
     with pytest.raises(ValueError, match=match):
         CopulaRecognizer(**params).fit(X, y)
+
+
+@pytest.mark.parametrize(
+    ("view", "match"),
+    [
+        (
+            View(
+                features=lambda batch: np.zeros((batch.n_motions, 2)),
+                names=lambda views, channels: ["a", "b", "c"],
+                width=lambda views, m: 3,
+            ),
+            r"view 'bad' gave features of shape \(\d+, 2\) for \d+ motions; its "
+            r"width is 3",
+        ),
+        (
+            View(
+                features=lambda batch: np.zeros((batch.n_motions, 3)),
+                names=lambda views, channels: ["a", "b"],
+                width=lambda views, m: 3,
+            ),
+            "view 'bad' names 2 columns; its width is 3",
+        ),
+    ],
+)
+def test_recognizer_view_inconsistent_with_its_width_raises(view, match):
+    """A table entry whose features or names disagree with its width is named."""
+    from skcopula.recognizer import VIEW_TABLE
+
+    X, y = _data()
+    VIEW_TABLE["bad"] = view
+    try:
+        with pytest.raises(ValueError, match=match):
+            CopulaRecognizer(views=("quantiles", "bad")).fit(X, y)
+    finally:
+        del VIEW_TABLE["bad"]
 
 
 def test_recognizer_single_class_raises():
@@ -405,17 +443,6 @@ def test_recognizer_under_streaming_recognizer():
     assert labels[-1] == model.predict([stream[-80:]])[0]
 
 
-def test_recognizer_quantiles_equal_marginal_quantiles():
-    """The one-sort quantiles equal skcopula.marginals.marginal_quantiles."""
-    from skcopula.marginals import marginal_quantiles
-    from skcopula.recognizer import _quantiles
-
-    rng = np.random.default_rng(0)
-    V = np.round(rng.normal(size=(4, 17, 3)), 1)  # with ties
-    for q in (1, 3, 5):
-        np.testing.assert_allclose(_quantiles(V, q), marginal_quantiles(V, q))
-
-
 @pytest.fixture(scope="module")
 def open_set_and_many():
     """A model with rejection, fitted on few motions, and 200 equal-length motions."""
@@ -436,10 +463,10 @@ def test_recognizer_predict_memory_within_input_size(
     """Every predict method holds one batch at a time, not the input's features."""
     import tracemalloc
 
-    from skcopula import recognizer
+    from skcopula.recognizer import _transformer
 
     model, X = open_set_and_many
-    monkeypatch.setattr(recognizer, "_BATCH_BYTES", 2**20, raising=False)
+    monkeypatch.setattr(_transformer, "_BATCH_BYTES", 2**20, raising=False)
     getattr(model, method)(X[:2])  # first-call caches outside the measure
     tracemalloc.start()
     try:
@@ -454,15 +481,15 @@ def test_recognizer_predict_memory_within_input_size(
 @pytest.mark.slow
 def test_recognizer_batches_change_no_decision(open_set_and_many, monkeypatch):
     """Decisions are bit-identical in one batch, many batches and one by one."""
-    from skcopula import recognizer
+    from skcopula.recognizer import _transformer
 
     model, X = open_set_and_many
-    monkeypatch.setattr(recognizer, "_BATCH_BYTES", 2**40, raising=False)
+    monkeypatch.setattr(_transformer, "_BATCH_BYTES", 2**40, raising=False)
     whole = model.decision_function(X)
     proba = model.predict_proba(X)
     unknown = model.unknown_score(X)
     alone = np.concatenate([model.decision_function(X[i : i + 1]) for i in (0, 77)])
-    monkeypatch.setattr(recognizer, "_BATCH_BYTES", 2**20)
+    monkeypatch.setattr(_transformer, "_BATCH_BYTES", 2**20)
     assert np.array_equal(model.decision_function(X), whole)
     assert np.array_equal(model.predict_proba(X), proba)
     assert np.array_equal(alone, whole[[0, 77]])
@@ -515,27 +542,6 @@ def test_serial_lags_are_octaves_up_to_half():
     assert serial_lags(63) == (1, 2, 4, 8, 16)
 
 
-@pytest.mark.filterwarnings("ignore::skcopula.exceptions.ChannelMajorWarning")
-@pytest.mark.parametrize("table_bytes", [1, 8 * 4 * 700, 4 * 2**20])
-def test_recognizer_resample_linear_equals_lowpassresampler(table_bytes, monkeypatch):
-    """The views' batched re-sampling is LowPassResampler's, bit for bit."""
-    from skcopula import LowPassResampler, recognizer
-    from skcopula.recognizer import _LinearResampling
-
-    monkeypatch.setattr(recognizer, "_TABLE_BYTES", table_bytes)
-
-    rng = np.random.default_rng(0)
-    lengths = [2, 3, 5, 63, 64, 65, 100, 255, 256, 257, 401, 999]
-    ragged = [np.round(rng.normal(size=(n, 4)) * 50) for n in lengths]
-    equal = np.round(rng.normal(size=(6, 211, 4)) * 50) / 7
-    for motions in (ragged, equal, list(equal)):
-        for n_points in (5, 64, 206, 256, 300):
-            resampler = LowPassResampler(n_points, cutoff=None, method="linear")
-            expected = resampler.fit(motions).transform(motions)
-            resampled = _LinearResampling(motions).resample(n_points)
-            assert np.array_equal(resampled, expected)
-
-
 def _serial_reference(S, lags):
     """The serial view from scipy mid-ranks of positions and velocities."""
     from scipy.stats import rankdata
@@ -553,8 +559,8 @@ def _serial_reference(S, lags):
 @pytest.mark.parametrize("kind", ["tied", "untied"])
 def test_recognizer_rank_autocorrelation_equals_scipy_formula(kind, monkeypatch):
     """The serial view is the rankdata formula bit for bit, chunked or not."""
-    from skcopula import dependence
-    from skcopula.recognizer import _rank_autocorrelation
+    from skcopula import _ranks
+    from skcopula.recognizer._serial import _rank_autocorrelation
 
     rng = np.random.default_rng(1)
     S = rng.normal(size=(9, 256, 5)).cumsum(axis=1)
@@ -565,7 +571,7 @@ def test_recognizer_rank_autocorrelation_equals_scipy_formula(kind, monkeypatch)
     lags = serial_lags(255)
     expected = _serial_reference(S, lags)
     assert np.array_equal(_rank_autocorrelation(S, lags), expected)
-    monkeypatch.setattr(dependence, "_CHUNK_BYTES", 1)  # one motion at a time
+    monkeypatch.setattr(_ranks, "_CHUNK_BYTES", 1)  # one motion at a time
     assert np.array_equal(_rank_autocorrelation(S, lags), expected)
     if kind == "tied":  # the still joint and its velocity have 0 at every lag
         assert np.all(expected[3].reshape(len(lags), 10)[:, [2, 7]] == 0.0)
@@ -580,7 +586,7 @@ def test_recognizer_views_equal_the_resamplers_and_views_one_by_one():
     alone = np.concatenate([views.transform(X[i : i + 1]) for i in range(3)])
     assert np.array_equal(whole[:3], alone)
     # The serial view of the batch is that of resampler_'s re-sampled motions.
-    from skcopula.recognizer import _rank_autocorrelation
+    from skcopula.recognizer._serial import _rank_autocorrelation
 
     S = views.serial_resampler_.transform(X)
     serial = _rank_autocorrelation(S, views.serial_lags_)
@@ -596,7 +602,7 @@ def test_recognizer_dependence_view_equals_dependence_features(quantised, length
     Short motions (serial view at n_points: one ranking for both views) and
     long ones (the serial view at its own length).
     """
-    from skcopula.recognizer import _rank_autocorrelation
+    from skcopula.recognizer._serial import _rank_autocorrelation
 
     X, y = _data(lengths=lengths)
     if quantised:  # glove-like ties and a still joint

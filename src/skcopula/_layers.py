@@ -52,19 +52,23 @@ LAYERS = (
         2,
         "plain maths",
         (
+            "_ranks",
             "dependence",
             "marginals",
             "_segments",
+            "_resampling",
             "distances",
             "templates",
             "_covariance",
             "metrics",
         ),
-        "the measures (eq. 5-8, Kendall, Gini, Blomqvist, lagged Spearman) and "
-        "the one constant-channel rule; marginal quantiles; segments, velocity "
-        "and time channels, the block machinery; the t-norm (eq. 10), eq. 11, "
-        "the SPD geometry and the one metric table; templates (eq. 9, Frechet), "
-        "closed-form leave-one-out distances, nearest-template labels; class "
+        "centred mid-ranks and the one constant-channel rule (`_ranks`); the "
+        "measures (eq. 5-8, Kendall, Gini, Blomqvist, lagged Spearman); "
+        "marginal quantiles; segments, velocity and time channels, the block "
+        "machinery; linear re-sampling of many motions at once (`_resampling`); "
+        "the t-norm (eq. 10), eq. 11, the SPD geometry and the one metric "
+        "table; templates (eq. 9, Frechet), the closed-form leave-one-out "
+        "factor and distances, nearest-template labels; class "
         "locations of held-out scores, the Ledoit-Wolf weight and one shrunk "
         "covariance shared by the classes (`SharedCovariance`); the metrics "
         "(`metrics._recognition`: recognition and open-set scores of motions and "
@@ -87,7 +91,9 @@ LAYERS = (
         "`LowPassResampler`; `CopulaTemplateClassifier` (the paper only); "
         "`CopulaMatrices`, `MarginalQuantiles`; `NearestTemplate`, "
         "`DistanceFusion`; `OpenSetClassifier`; `DependenceFeatures`; "
-        "`CopulaRecognizer`; the paper's baselines",
+        "`CopulaRecognizer` (the `recognizer` package: its view table, views "
+        "transformer, leave-one-out ridge, pooled vote and estimator, a module "
+        "each); the paper's baselines",
     ),
     Layer(
         4,
