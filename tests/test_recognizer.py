@@ -14,6 +14,11 @@ from skcopula.model_selection import InvertedStratifiedKFold
 from skcopula.recognizer import (
     DEFAULT_EXPERTS,
     EXPERTS,
+    MIN_TREES,
+    N_TREES,
+    TREE_MOTIONS,
+    TREES_MIN_MOTIONS,
+    TREES_MIN_PER_CLASS,
     VIEWS,
     CopulaRecognizer,
     View,
@@ -113,7 +118,7 @@ def test_recognizer_decision_function_shapes(fitted):
 
 @pytest.fixture(scope="module")
 def fitted_with_trees():
-    X, y = _data(per_class=10, lengths=(40, 60))
+    X, y = _data(per_class=22, lengths=(40, 60))
     return CopulaRecognizer(experts=EXPERTS).fit(X, y), X, y
 
 
@@ -130,7 +135,8 @@ def test_recognizer_coef_reproduces_decision(fitted_with_trees):
     features = model.pipeline_[:-1].transform(X)
     votes = vote.trees_.predict_proba(features)
     linear = features @ model.coef_.T + model.intercept_
-    linear += model.pool_weights_["trees"] * np.log(np.maximum(votes, 0.5 / 200))
+    floor = 0.5 / len(vote.trees_.estimators_)
+    linear += model.pool_weights_["trees"] * np.log(np.maximum(votes, floor))
     decision = model.decision_function(X)
     np.testing.assert_allclose(
         linear - linear.mean(axis=1, keepdims=True),
@@ -143,13 +149,18 @@ def test_recognizer_coef_reproduces_decision(fitted_with_trees):
 
 @pytest.mark.parametrize(
     ("experts", "per_class"),
-    [(("ridge", "template"), 10), (EXPERTS, 4), (DEFAULT_EXPERTS, 10)],
+    [
+        (("ridge", "template"), 22),
+        (EXPERTS, 4),
+        (DEFAULT_EXPERTS, 21),
+    ],
 )
 def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class):
     """Without the trees, coef_ alone gives the decision (one linear model).
 
-    The trees stay out when asked to and when a class has fewer than 5
-    training motions.
+    The trees stay out when asked to, when a class has fewer than 5
+    training motions and, by default, with fewer than 64 motions (3 classes
+    of 21).
     """
     X, y = _data(per_class=per_class, lengths=(40, 60))
     model = CopulaRecognizer(experts=experts).fit(X, y)
@@ -166,6 +177,62 @@ def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class
     )
 
 
+def test_recognizer_defaults_grow_trees_from_64_motions_5_a_class():
+    """The defaults are all three experts; the trees join from 64 motions, 5 a class.
+
+    With 63 motions, or 68 of which one class has 4, the model is the
+    linear experts' (the same decisions as ``experts=("ridge",
+    "template")``); with 64 motions, or 69 of which one class has 5, 200
+    trees join the pool.
+    """
+    assert DEFAULT_EXPERTS == EXPERTS == ("ridge", "template", "trees")
+    assert CopulaRecognizer().experts == EXPERTS
+    assert (TREES_MIN_MOTIONS, TREES_MIN_PER_CLASS) == (64, 5)
+    X, y = _data(n_classes=5, per_class=16, lengths=(30, 40))
+    c0, rest = np.flatnonzero(y == "c0"), np.flatnonzero(y != "c0")
+    joins = {64: rest, 69: np.r_[c0[:5], rest]}
+    stays_out = {63: rest[1:], 68: np.r_[c0[:4], rest]}
+    for n, keep in joins.items():
+        assert len(keep) == n
+        model = CopulaRecognizer().fit([X[i] for i in keep], y[keep])
+        assert set(model.pool_weights_) == {"linear", "trees"}
+        assert len(model.pipeline_[-1].trees_.estimators_) == N_TREES == 200
+    for n, keep in stays_out.items():
+        assert len(keep) == n
+        X_, y_ = [X[i] for i in keep], y[keep]
+        gated = CopulaRecognizer().fit(X_, y_)
+        assert gated.pool_weights_ == {"linear": 1.0}
+        linear = CopulaRecognizer(experts=("ridge", "template")).fit(X_, y_)
+        assert np.array_equal(gated.decision_function(X), linear.decision_function(X))
+
+
+@pytest.mark.parametrize(
+    ("n_motions", "n_trees"),
+    [(10, 200), (200, 200), (201, 199), (400, 100), (1099, 36), (1250, 32), (7494, 32)],
+)
+def test_trees_of_the_trees_expert(n_motions, n_trees):
+    """200 trees up to 200 training motions, then 40 000 / n, at least 32."""
+    from skcopula.recognizer._pool import _n_trees
+
+    assert (N_TREES, MIN_TREES, TREE_MOTIONS) == (200, 32, 40_000)
+    assert _n_trees(n_motions) == n_trees
+
+
+def test_trees_expert_fits_fewer_trees_on_many_motions():
+    """The vote on 800 motions fits 50 trees, and floors their votes at half a tree."""
+    from skcopula.recognizer import _PooledVote
+
+    rng = np.random.default_rng(0)
+    y = np.repeat(np.arange(4), 200)
+    F = rng.normal(size=(800, 6)) + y[:, None]
+    vote = _PooledVote(view_slices=[slice(0, 3), slice(3, 6)]).fit(F, y)
+    assert len(vote.trees_.estimators_) == 50
+    proba = vote.trees_.predict_proba(F[:5])
+    np.testing.assert_array_equal(
+        vote._log_votes(proba), np.log(np.maximum(proba, 0.5 / 50))
+    )
+
+
 @pytest.mark.parametrize(
     "experts",
     [
@@ -178,7 +245,7 @@ def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class
 )
 def test_recognizer_experts_pool(experts):
     """Each expert alone and pooled fit; a temperature per linear expert."""
-    X, y = _data(per_class=10, lengths=(40, 60))
+    X, y = _data(per_class=22, lengths=(40, 60))
     model = CopulaRecognizer(experts=experts).fit(X, y)
     linear = [e for e in experts if e != "trees"]
     assert sorted(model.temperatures_) == sorted(linear)
@@ -215,9 +282,10 @@ def test_pool_weights_favour_the_expert_that_held_out_well():
 
 def test_recognizer_random_state_makes_fit_repeatable():
     """The same random_state gives the same trees, hence the same decisions."""
-    X, y = _data(per_class=10, lengths=(40, 60))
+    X, y = _data(per_class=22, lengths=(40, 60))
     a = CopulaRecognizer(experts=EXPERTS, random_state=3).fit(X, y)
     b = CopulaRecognizer(experts=EXPERTS, random_state=3).fit(X, y)
+    assert "trees" in a.pool_weights_
     a, b = a.decision_function(X), b.decision_function(X)
     assert np.array_equal(a, b)
 
@@ -639,3 +707,23 @@ def test_recognizer_open_set_one_pass_scores_equal_two_passes(n_classes):
     S, U = model.open_set_._scores(T)
     np.testing.assert_array_equal(S, score_matrix(inner, T, n_classes))
     np.testing.assert_array_equal(U, rejection_matrix(inner, T))
+
+
+@pytest.mark.parametrize("scale", [1e154, 1e200, 1e300])
+def test_recognizer_features_are_scale_free_at_huge_magnitudes(scale):
+    """Values of 1e154 and more: the quantile views are not zeroed."""
+    from skcopula import CopulaRecognizer
+
+    rng = np.random.default_rng(0)
+    X = rng.normal(size=(12, 40, 3))
+    X[1::2, :, 0] += np.linspace(0, 3, 40)
+    y = [0, 1] * 6
+    small = CopulaRecognizer(n_points=16).fit(X, y)
+    huge = CopulaRecognizer(n_points=16).fit(X * scale, y)
+    assert np.isfinite(huge.pipeline_[:-1].transform(X * scale)).all()
+    np.testing.assert_allclose(
+        huge.pipeline_[:-1].transform(X * scale),
+        small.pipeline_[:-1].transform(X),
+        atol=1e-9,
+    )
+    assert (huge.predict(X * scale) == small.predict(X)).all()

@@ -1,6 +1,5 @@
 """The recommended recogniser (:class:`CopulaRecognizer`) and its open-set wiring."""
 
-from functools import partial
 from numbers import Integral, Real
 
 import numpy as np
@@ -37,8 +36,8 @@ class CopulaRecognizer(
     frames (linear interpolation, after an optional low-pass filter) and
     described by the ``views``, each a piece of its copula or of its
     marginals (:data:`skcopula.recognizer.VIEW_TABLE`; the module
-    documentation describes each). Two experts judge the feature table by
-    default (``"ridge"``, ``"template"``), a third (``"trees"``) on request:
+    documentation describes each). Three experts judge the feature table
+    (``"ridge"``, ``"template"``, and ``"trees"`` with enough motions):
 
     * ``"ridge"``: every view trains a ridge classifier whose penalty is
       chosen among ``alphas`` by its closed-form leave-one-out error
@@ -49,8 +48,11 @@ class CopulaRecognizer(
     * ``"trees"``: extremely randomised trees on the whole feature table
       (QUANT's settings, bootstrap samples), the logarithm of their vote
       shares; its capacity grows with the number of training motions, where
-      the linear experts saturate. Beside a linear expert it joins only when
-      every class has at least 5 training motions (its cost and gain:
+      the linear experts saturate. 200 trees up to 200 training motions,
+      then 40 000 divided by their number (at least 32), so that the fit's
+      cost stops growing with the motions. Beside a linear expert it joins
+      only with at least 64 training motions and 5 in every class; below,
+      the model is the linear experts' alone (its cost and gain:
       ``docs/recognizer.md``).
 
     Each linear expert's decision is divided by a temperature fitted on its
@@ -79,10 +81,11 @@ class CopulaRecognizer(
         The views, distinct names of
         :data:`~skcopula.recognizer.VIEW_TABLE` (the six defaults, and any
         view added to the table).
-    experts : tuple of str, default=("ridge", "template")
+    experts : tuple of str, default=("ridge", "template", "trees")
         The experts pooled, distinct names among ``"ridge"``,
-        ``"template"`` and ``"trees"``. Without ``"trees"``, or with a
-        class of fewer than 5 training motions beside a linear expert,
+        ``"template"`` and ``"trees"``. Without ``"trees"``, or with fewer
+        than 64 training motions or a class of fewer than 5 beside a
+        linear expert,
         the decision is one linear model of the features (``coef_``).
     alphas : sequence of float, default=13 values from 1e-2 to 1e4
         Ridge penalties; each view keeps the one with the least
@@ -177,11 +180,12 @@ class CopulaRecognizer(
     The features are computed in batches of at most 256 motions and about
     16 MiB of working memory. ``predict``, ``decision_function``,
     ``predict_proba``, ``unknown_score`` and ``unknown_distances`` run the
-    views batch by batch (and the vote motion by motion), so their extra
-    memory is about one batch's whatever the number of motions (below the
-    input's size from a few hundred motions of 300 x 21 on), and the
-    decision of a motion does not depend on the motions predicted with it,
-    bit for bit. ``fit`` holds the feature table (``n_motions x
+    views batch by batch (and the vote on the features of as many motions
+    as fit in one batch's working memory, the linear part row by row), so
+    their extra memory is about one batch's whatever the number of motions
+    (below the input's size from a few hundred motions of 300 x 21 on), and
+    the decision of a motion does not depend on the motions predicted with
+    it, bit for bit. ``fit`` holds the feature table (``n_motions x
     n_features_out`` floats). ``sample_weight`` is not supported. With two classes
     ``decision_function`` has one column (positive for ``classes_[1]``), as
     in scikit-learn.
@@ -366,33 +370,28 @@ class CopulaRecognizer(
         scores = -vote.loo_decision_[np.arange(len(y_index)), y_index]
         return np.where(vote.held_out_, scores, np.inf)
 
-    def _batched(self, X, score, per_motion, width=None):
-        """``score(features)`` of the motions of X, a batch at a time.
+    def _batched(self, X, score, width=None):
+        """``score(features)`` of the motions of X, a chunk at a time.
 
-        Views run on one batch of motions at a time (:func:`_batches`), so no
-        re-sampled copy of the input or feature table of all motions is held;
-        with ``per_motion`` ``score`` gets one motion's features at a time, so
-        that its value does not depend on the motions scored with it, bit for
-        bit (the rounding of a matrix product depends on its number of rows).
+        The views run on one batch of motions at a time, so no re-sampled
+        copy of the input is held; ``score`` gets the features of as many
+        motions as fit in one batch's working memory (``_BATCH_BYTES``; the
+        trees' votes cost much less in one call than in many), never the
+        feature table of all motions at once.
         """
         check_is_fitted(self, "pipeline_")
         motions = validate_motions(self, X, reset=False)
         views = self.pipeline_["views"]
         out = np.empty((len(motions), width or len(self.classes_)))
-        for batch in views._batches(len(motions)):
-            F = views.transform(motions[batch])
-            if not per_motion:
-                out[batch] = score(F)
-                continue
-            for i in range(len(F)):
-                out[batch.start + i] = score(F[i : i + 1])[0]
+        for chunk in views._feature_chunks(len(motions)):
+            out[chunk] = score(views.transform(motions[chunk]))
         return out
 
     def _decision(self, X):
-        """Pooled decisions ``(n, n_classes)``, batch by batch, motion by motion."""
+        """Pooled decisions ``(n, n_classes)``, a chunk of motions at a time."""
         check_is_fitted(self, "pipeline_")
         vote = self.pipeline_["vote"]
-        return self._batched(X, partial(vote.decision_function, per_motion=True), False)
+        return self._batched(X, vote.decision_function)
 
     def decision_function(self, X):
         """Pooled decision of the experts, one column per class.
@@ -591,7 +590,7 @@ class CopulaRecognizer(
         """Pooled decisions and :meth:`unknown_distances`, from one pass of the views.
 
         Both ``(n_motions, n_classes)``; the decisions are those of
-        :meth:`_decision`, bit for bit (motion by motion). Open-set
+        :meth:`_decision`, bit for bit (row by row). Open-set
         rejection needs the two together.
         """
         check_is_fitted(self, "_unknown_state")
@@ -601,14 +600,14 @@ class CopulaRecognizer(
         k = len(self.classes_)
 
         def score(F):
-            # The decisions as _decision computes them (motion by motion);
-            # the distances a batch at a time (matrix products).
-            decision = vote.decision_function(F, per_motion=True)
+            # The decisions as _decision computes them (row by row); the
+            # distances a chunk at a time (matrix products).
+            decision = vote.decision_function(F)
             distances = SharedCovariance.distances_of(
                 state["model"], self._standardised(F)
             )
             unknown = (-decision - dl) / ds + (distances - ml) / ms
             return np.hstack([decision, unknown])
 
-        both = self._batched(X, score, False, width=2 * k)
+        both = self._batched(X, score, width=2 * k)
         return both[:, :k], both[:, k:]

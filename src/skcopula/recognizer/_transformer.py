@@ -100,6 +100,10 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         values = self.n_features_out_ + frames * 2 * self.n_features_in_
         return _batches(n_motions, values)
 
+    def _feature_chunks(self, n_motions):
+        """Slices of motions whose features fit in one batch's working memory."""
+        return motion_slices(n_motions, 8 * self.n_features_out_, _BATCH_BYTES)
+
     def _unscaled(self, motions):
         motions, _ = check_motions(motions)
         out = np.empty((len(motions), self.n_features_out_))
