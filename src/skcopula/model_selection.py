@@ -165,6 +165,29 @@ def _train_masks(y_encoded, n_classes, n_splits, n_train, shuffle, rng):
 class _FixedSplits(BaseCrossValidator):
     """A splitter whose number of splits is its ``n_splits``, whatever the data."""
 
+    def _set_split_parameters(self, n_splits, shuffle, random_state, n_train):
+        """Check and store the parameters every protocol shares."""
+        self.n_splits = _check_int(n_splits, "n_splits", 1 if n_train else 2)
+        if n_train is not None:
+            n_train = _check_int(n_train, "n_train", 1)
+        _check_shuffle(shuffle, random_state)
+        self.shuffle = shuffle
+        self.random_state = random_state
+        self.n_train = n_train
+
+    def _masks(self, classes, y_encoded, counts):
+        """Check the class sizes; return the random state and the train masks.
+
+        The masks are a generator: they draw from the random state only as
+        they are read.
+        """
+        _check_class_sizes(classes, counts, self.n_splits, self.n_train)
+        rng = check_random_state(self.random_state)
+        masks = _train_masks(
+            y_encoded, classes.size, self.n_splits, self.n_train, self.shuffle, rng
+        )
+        return rng, masks
+
     def get_n_splits(self, X=None, y=None, groups=None):
         """Return the number of splits, ``n_splits``.
 
@@ -257,13 +280,7 @@ class InvertedStratifiedKFold(_FixedSplits):
     """
 
     def __init__(self, n_splits=10, *, shuffle=False, random_state=None, n_train=None):
-        self.n_splits = _check_int(n_splits, "n_splits", 1 if n_train else 2)
-        if n_train is not None:
-            n_train = _check_int(n_train, "n_train", 1)
-        _check_shuffle(shuffle, random_state)
-        self.shuffle = shuffle
-        self.random_state = random_state
-        self.n_train = n_train
+        self._set_split_parameters(n_splits, shuffle, random_state, n_train)
 
     def split(self, X, y, groups=None):
         """Generate indices to split the motions into training and test set.
@@ -292,12 +309,9 @@ class InvertedStratifiedKFold(_FixedSplits):
             class has too few motions (see Notes of the class).
         """
         _, classes, y_encoded, counts = _split_labels(X, y)
-        _check_class_sizes(classes, counts, self.n_splits, self.n_train)
-        rng = check_random_state(self.random_state)
+        _, masks = self._masks(classes, y_encoded, counts)
         indices = np.arange(y_encoded.shape[0])
-        for mask in _train_masks(
-            y_encoded, classes.size, self.n_splits, self.n_train, self.shuffle, rng
-        ):
+        for mask in masks:
             yield indices[mask], indices[~mask]
 
 
@@ -362,14 +376,8 @@ class HeldOutClassSplit(_FixedSplits):
         random_state=None,
         n_train=None,
     ):
-        self.n_splits = _check_int(n_splits, "n_splits", 1 if n_train else 2)
+        self._set_split_parameters(n_splits, shuffle, random_state, n_train)
         self.n_unknown_classes = _check_int(n_unknown_classes, "n_unknown_classes", 1)
-        if n_train is not None:
-            n_train = _check_int(n_train, "n_train", 1)
-        _check_shuffle(shuffle, random_state)
-        self.shuffle = shuffle
-        self.random_state = random_state
-        self.n_train = n_train
 
     def split(self, X, y, groups=None):
         """Generate indices to split the motions into training and test set.
@@ -403,15 +411,12 @@ class HeldOutClassSplit(_FixedSplits):
                 f"n_unknown_classes={u} must be less than the number of classes "
                 f"({classes.size}) so that some class is known."
             )
-        _check_class_sizes(classes, counts, self.n_splits, self.n_train)
-        rng = check_random_state(self.random_state)
+        # The masks are drawn lazily, after the order of the held-out classes.
+        rng, masks = self._masks(classes, y_encoded, counts)
         order = (
             rng.permutation(classes.size) if self.shuffle else np.arange(classes.size)
         )
         indices = np.arange(y_encoded.shape[0])
-        masks = _train_masks(
-            y_encoded, classes.size, self.n_splits, self.n_train, self.shuffle, rng
-        )
         for i, mask in enumerate(masks):
             unknown = order[(i * u + np.arange(u)) % classes.size]
             mask &= ~np.isin(y_encoded, unknown)
