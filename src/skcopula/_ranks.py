@@ -5,7 +5,9 @@ of the recogniser's serial view: every channel of every motion ranked over
 its frames with mid-ranks, minus their mean, a cache-sized chunk of motions
 at a time (:func:`centred_midranks`, :func:`centred_midranks_rows`), and the
 normalisation of a Gram matrix of such ranks into correlations, where a
-channel without variation gets 0 (:func:`normalised_gram`). Every function
+channel without variation gets 0 (:func:`normalised_gram`), and the last
+step of every correlation matrix, rounding clipped to [-1, 1] and the unit
+diagonal (:func:`clip_correlation`). Every function
 takes validated arrays.
 """
 
@@ -13,7 +15,13 @@ import numpy as np
 
 from ._sequences import motion_slices
 
-__all__ = ["centred_midranks", "centred_midranks_rows", "chunks", "normalised_gram"]
+__all__ = [
+    "centred_midranks",
+    "centred_midranks_rows",
+    "chunks",
+    "clip_correlation",
+    "normalised_gram",
+]
 
 # Size (bytes) of the temporary arrays of one chunk of motions. Batches are
 # cut into chunks this small so that the temporaries stay in cache (measured
@@ -175,6 +183,19 @@ def centred_midranks(batch):
     return out
 
 
+def clip_correlation(out, *, unit_diagonal=True):
+    """Clip ``out`` (n, m, m') to [-1, 1] in place; with ``unit_diagonal``, 1 on it.
+
+    The last step of every correlation matrix: rounding can carry an entry
+    just beyond 1 in magnitude, and a channel's dependence on itself is 1.
+    """
+    np.clip(out, -1.0, 1.0, out=out)
+    if unit_diagonal:
+        diag = np.arange(out.shape[1])
+        out[:, diag, diag] = 1.0
+    return out
+
+
 def normalised_gram(gram, weights, col_weights=None):
     """``gram_ij / sqrt(weights_i * col_weights_j)``: the constant-channel rule.
 
@@ -206,8 +227,4 @@ def normalised_gram(gram, weights, col_weights=None):
     out[motion, channel, :] = 0.0
     motion, channel = np.nonzero(cols)
     out[motion, :, channel] = 0.0
-    np.clip(out, -1.0, 1.0, out=out)
-    if symmetric:
-        diag = np.arange(out.shape[1])
-        out[:, diag, diag] = 1.0
-    return out
+    return clip_correlation(out, unit_diagonal=symmetric)

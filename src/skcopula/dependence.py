@@ -36,7 +36,7 @@ N. Blomqvist, "On a measure of dependence between two random variables",
 import numpy as np
 
 from ._memory import check_fits_in_memory
-from ._ranks import centred_midranks, chunks, normalised_gram
+from ._ranks import centred_midranks, chunks, clip_correlation, normalised_gram
 from ._sequences import check_motions
 
 __all__ = [
@@ -306,10 +306,7 @@ def _gini_batch(batch):
         view = out[part]
         view[:, first, second] = total / norm
         view[:, second, first] = view[:, first, second]
-    np.clip(out, -1.0, 1.0, out=out)
-    diag = np.arange(m)
-    out[:, diag, diag] = 1.0
-    return out
+    return clip_correlation(out)
 
 
 def gini_matrix(X):
@@ -382,10 +379,7 @@ def _blomqvist_batch(batch):
     empty = counted == 0
     out = gram / np.where(empty, 1.0, counted)
     out[empty] = 0.0
-    np.clip(out, -1.0, 1.0, out=out)
-    diag = np.arange(m)
-    out[:, diag, diag] = 1.0
-    return out
+    return clip_correlation(out)
 
 
 def blomqvist_matrix(X):
