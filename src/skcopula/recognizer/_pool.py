@@ -115,7 +115,7 @@ def _squared_distances(G, templates):
 
 
 class _PooledVote(ClassifierMixin, BaseEstimator):
-    """Two experts on the view features, pooled: ridge votes and templates.
+    """The experts on the view features, pooled: ridge votes, templates, trees.
 
     ``y`` are class indices ``0 .. K-1``. The ridge expert is one
     leave-one-out ridge per view (targets +1 for the class, -1 for the
@@ -125,8 +125,13 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
     ``1 / n_views``. Each expert's decision is divided by a temperature
     fitted on its leave-one-out decisions (the ridge's in closed form, the
     templates' by rebuilding the own-class mean without the motion), and the
-    pooled decision is their mean: a log-linear pool, in which an expert that
-    held out badly has a large temperature and little say.
+    linear part is their mean: a log-linear pool, in which an expert that
+    held out badly has a large temperature and little say. The trees expert
+    (extremely randomised trees, ``_n_trees`` of them) joins when the
+    training motions are enough (``TREES_MIN_MOTIONS``,
+    ``TREES_MIN_PER_CLASS``); the linear part and the trees' log-votes are
+    then summed with the weights of least log-loss on their held-out
+    decisions (``pool_weights_``).
     """
 
     def __init__(
