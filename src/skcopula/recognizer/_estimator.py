@@ -183,12 +183,12 @@ class CopulaRecognizer(
     views batch by batch (and the vote on the features of as many motions
     as fit in one batch's working memory, the linear part row by row), so
     their extra memory is about one batch's whatever the number of motions
-    (below the input's size from a few hundred motions of 300 x 21 on), and
-    the decision of a motion does not depend on the motions predicted with
-    it, bit for bit. ``fit`` holds the feature table (``n_motions x
-    n_features_out`` floats). ``sample_weight`` is not supported. With two classes
-    ``decision_function`` has one column (positive for ``classes_[1]``), as
-    in scikit-learn.
+    (about 50 MiB: the input's size at 1,000 motions of 300 x 21, a tenth
+    of it at 10,000), and the decision of a motion does not depend on the
+    motions predicted with it, bit for bit. ``fit`` holds the feature table
+    (``n_motions x n_features_out`` floats). ``sample_weight`` is not
+    supported. With two classes ``decision_function`` has one column
+    (positive for ``classes_[1]``), as in scikit-learn.
 
     Examples
     --------
