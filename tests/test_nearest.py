@@ -1,4 +1,4 @@
-"""Tests of the nearest template: NearestTemplate, DistanceFusion, leave-one-out."""
+"""Tests of the nearest template: NearestTemplate, leave-one-out."""
 
 import numpy as np
 import pytest
@@ -11,8 +11,6 @@ from sklearn.pipeline import make_pipeline
 from skcopula import (
     CopulaMatrices,
     CopulaTemplateClassifier,
-    DistanceFusion,
-    MarginalQuantiles,
     NearestTemplate,
     pyramid_weights,
 )
@@ -56,40 +54,6 @@ def test_measure_combination_averages_measures():
     np.testing.assert_allclose(pipe.transform(X), expected, atol=1e-10)
 
 
-def test_fusion_is_sum_of_scaled_distances():
-    """DistanceFusion adds each member's distance over its mean training distance."""
-    X, y = _dataset()
-    dep = make_pipeline(CopulaMatrices(), NearestTemplate())
-    marg = make_pipeline(MarginalQuantiles(n_quantiles=3), NearestTemplate("minkowski"))
-    fusion = DistanceFusion([("d", dep), ("m", marg)], weights=[1.0, 0.5]).fit(X, y)
-    a = dep.fit(X, y).transform(X)
-    b = marg.fit(X, y).transform(X)
-    np.testing.assert_allclose(fusion.scales_, [a.mean(), b.mean()])
-    np.testing.assert_allclose(fusion.transform(X), a / a.mean() + 0.5 * b / b.mean())
-
-
-def test_fusion_weight_zero_is_scaled_dependence():
-    """With the marginal weight 0 the distance is the dependence distance over its scale."""
-    X, y = _dataset()
-    dep = make_pipeline(CopulaMatrices(), NearestTemplate())
-    marg = make_pipeline(MarginalQuantiles(), NearestTemplate("minkowski"))
-    fusion = DistanceFusion([("d", dep), ("m", marg)], weights=[1.0, 0.0]).fit(X, y)
-    paper = CopulaTemplateClassifier().fit(X, y)
-    np.testing.assert_allclose(
-        fusion.transform(X), paper.transform(X) / fusion.scales_[0]
-    )
-
-
-def test_fusion_refuses_members_with_other_classes():
-    """Members must learn the same classes; duplicate names are refused."""
-    X, y = _dataset()
-    nt = make_pipeline(CopulaMatrices(), NearestTemplate())
-    with pytest.raises(ValueError, match="distinct names"):
-        DistanceFusion([("a", nt), ("a", nt)]).fit(X, y)
-    with pytest.raises(ValueError, match="weights must be 2"):
-        DistanceFusion([("a", nt), ("b", nt)], weights=[1.0]).fit(X, y)
-
-
 def _brute_loo(values, y, w, metric, t, block_weights):
     """Leave-one-out distances by rebuilding every template."""
     mean, distance = METRICS[metric]
@@ -131,19 +95,6 @@ def test_leave_one_out_frechet_rebuilds_templates():
     nt = NearestTemplate("riemann").fit(M, y)
     expected = _brute_loo(M, y, np.ones(len(y)), "riemann", 2.0, nt.block_weights_)
     np.testing.assert_allclose(nt.leave_one_out_distances(M, y), expected, rtol=1e-8)
-
-
-def test_fusion_leave_one_out_through_pipelines():
-    """A fusion's leave-one-out is the scaled sum of its members' (through pipe[:-1])."""
-    X, y = _dataset()
-    dep = make_pipeline(CopulaMatrices(), NearestTemplate())
-    marg = make_pipeline(MarginalQuantiles(), NearestTemplate("minkowski"))
-    fusion = DistanceFusion([("d", dep), ("m", marg)]).fit(X, y)
-    parts = [
-        template_leave_one_out_distances(est, X, y) / s
-        for est, s in zip(fusion.estimators_, fusion.scales_, strict=True)
-    ]
-    np.testing.assert_allclose(fusion.leave_one_out_distances(X, y), sum(parts))
 
 
 def test_template_leave_one_out_through_nested_pipeline_and_search():

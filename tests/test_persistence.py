@@ -6,6 +6,7 @@ import warnings
 
 import numpy as np
 import pytest
+from _saved_motions import saved_motions
 from numpy.testing import assert_array_equal
 
 import skcopula._version
@@ -135,6 +136,10 @@ def test_trusted_types_are_skcopula_and_listed_third_party():
     """Every trusted type is skcopula's own or one of the listed third-party types."""
     names = trusted_types()
     assert "skcopula.preprocessing.LowPassResampler" in names
+    # where 0.2.0 saved a class that has moved since (re-exported there)
+    assert {"skcopula.fusion.DistanceFusion", "skcopula.nearest.DistanceFusion"} <= set(
+        names
+    )
     others = {n for n in names if not n.startswith("skcopula.")}
     assert others == {
         "collections.deque",
@@ -196,3 +201,24 @@ def test_save_model_refuses_what_load_model_refuses(tmp_path, data):
     with pytest.raises(ValueError, match=r"\['usecol'\] are not options"):
         save_model(search.best_estimator_, tmp_path / "x.skops",
                    reading_options={"usecol": 1})  # fmt: skip
+
+
+def test_load_model_reads_a_fusion_saved_by_0_2_0():
+    """A DistanceFusion that 0.2.0's save_model wrote (its type named
+    skcopula.nearest.DistanceFusion, where the class then lived) loads with
+    load_model and gives the distances it gave then."""
+    from pathlib import Path
+
+    from skcopula import DistanceFusion
+
+    data = Path(__file__).parent / "data"
+    path = data / "fusion-0.2.0.skops"
+    expected = np.load(data / "fusion-0.2.0.npz")
+    assert "skcopula.nearest.DistanceFusion" in skops_io.get_untrusted_types(file=path)
+    with warnings.catch_warnings():
+        if skcopula._version.__version__ != str(expected["version"]):
+            warnings.simplefilter("ignore", InconsistentVersionWarning)
+        model = load_model(path)
+    assert type(model) is DistanceFusion
+    X, _ = saved_motions()
+    assert_array_equal(model.transform(X), expected["distances"])

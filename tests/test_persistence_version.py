@@ -5,6 +5,7 @@ import warnings
 
 import numpy as np
 import pytest
+from _saved_motions import saved_motions
 from sklearn.base import BaseEstimator, ClassifierMixin, clone
 
 import skcopula
@@ -162,13 +163,7 @@ def test_recognizer_pickled_before_the_package_split_loads_and_predicts_the_same
 
     data = Path(__file__).parent / "data"
     expected = np.load(data / "recognizer-0.2.0.npz")
-    rng = np.random.default_rng(7)  # the motions the model was fitted on
-    t = np.linspace(0, 1, 24)[:, None]
-    X = [
-        np.sin(2 * np.pi * (k + 1) * t + [0.0, 1.0]) + 0.1 * rng.normal(size=(24, 2))
-        for k in range(3)
-        for _ in range(5)
-    ]
+    X, _ = saved_motions()  # the motions the model was fitted on
     raw = (data / "recognizer-0.2.0.pkl").read_bytes()
     # the old paths: the module skcopula.recognizer, no submodule
     assert b"_CopulaViews" in raw and b"_PooledVote" in raw
@@ -187,3 +182,31 @@ def test_recognizer_pickled_before_the_package_split_loads_and_predicts_the_same
         model.unknown_score(X), expected["unknown"], rtol=1e-12, atol=1e-12
     )
     assert np.array_equal(model.predict(X).astype(str), expected["predict"])
+
+
+def test_fusion_pickled_at_its_old_path_loads_and_gives_the_same_distances():
+    """A DistanceFusion pickled by 0.2.0, when it was defined in skcopula.nearest
+    (CopulaMatrices then NearestTemplate, MarginalQuantiles(n_quantiles=3) then
+    NearestTemplate("minkowski"), weights 1 and 0.5), loads unchanged from the
+    bytes 0.2.0 wrote and gives the distances and labels it gave then."""
+    from pathlib import Path
+
+    from skcopula import DistanceFusion
+
+    data = Path(__file__).parent / "data"
+    expected = np.load(data / "fusion-0.2.0.npz")
+    raw = (data / "fusion-0.2.0.pkl").read_bytes()
+    # the old path, not rewritten: the class now lives in skcopula.fusion
+    assert b"skcopula.nearest" in raw and b"skcopula.fusion" not in raw
+    assert DistanceFusion.__module__ == "skcopula.fusion"
+    with warnings.catch_warnings():
+        if skcopula.__version__ != str(expected["version"]):
+            warnings.simplefilter("ignore", InconsistentVersionWarning)
+        model = pickle.loads(raw)
+    assert type(model) is DistanceFusion
+    X, y = saved_motions()
+    assert np.array_equal(model.transform(X), expected["distances"])
+    assert np.array_equal(model.leave_one_out_distances(X, y), expected["loo"])
+    assert np.array_equal(model.predict(X).astype(str), expected["predict"])
+    # and pickled again, it names the class where it now lives
+    assert b"skcopula.fusion" in pickle.dumps(model)

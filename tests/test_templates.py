@@ -1,31 +1,13 @@
-"""Tests of the template helpers: pyramid_weights."""
+"""Tests of the class templates and their held-out distances (skcopula.templates)."""
 
 import numpy as np
-import pytest
 
-from skcopula import pyramid_weights
-
-
-def test_pyramid_weights_follow_level_semantics():
-    """Each level's segments share its weight, measures share a segment's."""
-    np.testing.assert_allclose(
-        pyramid_weights((1, 2, 4)), [1 / 3, 1 / 6, 1 / 6] + [1 / 12] * 4
-    )
-    np.testing.assert_allclose(
-        pyramid_weights((1, 2), [1.0, 3.0], n_measures=2),
-        [0.125, 0.125] + [0.1875] * 4,
-    )
-    with pytest.raises(ValueError, match="level_weights must be 2"):
-        pyramid_weights((1, 2), [1.0])
-    with pytest.raises(ValueError, match="n_measures must be"):
-        pyramid_weights((1,), n_measures=0)
+from skcopula.templates import leave_one_out_factor
 
 
 def test_leave_one_out_factor_is_the_distance_to_the_mean_rebuilt_without_the_motion():
     """x_i minus its class's weighted mean without it is W / (W - w_i) times
     x_i minus the mean with it; inf for the only motion of positive weight."""
-    from skcopula.templates import leave_one_out_factor
-
     rng = np.random.default_rng(0)
     x = rng.normal(size=(9, 4))
     y = np.array([0, 0, 0, 1, 1, 1, 1, 2, 2])

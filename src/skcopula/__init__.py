@@ -21,6 +21,7 @@ from . import datasets as datasets
 from . import dependence as dependence
 from . import metrics as metrics
 from . import model_selection as model_selection
+from ._segments import pyramid_weights
 from ._version import __version__
 from .baselines import (
     GMMSequenceClassifier,
@@ -30,15 +31,15 @@ from .baselines import (
 from .classification import CopulaTemplateClassifier
 from .dependence import dependence_matrix, spearman_matrix
 from .features import DependenceFeatures
+from .fusion import DistanceFusion
 from .matrices import CopulaMatrices, MarginalQuantiles
 from .model_selection import InvertedStratifiedKFold
-from .nearest import DistanceFusion, NearestTemplate
+from .nearest import NearestTemplate
 from .preprocessing import LowPassResampler
 from .recognizer import CopulaRecognizer
 from .rejection import OpenSetClassifier
 from .spotting import MotionSpotter
 from .streaming import StreamingRecognizer
-from .templates import pyramid_weights
 
 __all__ = [
     "CopulaMatrices",

@@ -40,13 +40,15 @@ LAYERS = (
     Layer(
         1,
         "data contract",
-        ("_sequences", "convert", "_scores"),
+        ("_sequences", "convert", "_scores", "_unknown"),
         "the one validator of motions and labels (`check_motions`, "
         "`validate_motions`, `check_sequence_labels` / `encode_sequence_labels`, "
         "the one label check of every estimator); conversions to and from other "
         "conventions; the scores of a fitted classifier to every class "
         "(`score_matrix`, `rejection_matrix`), shared by the rejection and the "
-        "metrics",
+        "metrics; the unknown label of open-set predictions (`_unknown`: "
+        "`resolve_unknown_label`, `with_unknown`, `nearest_labels`, "
+        "`open_set_correct`; public in `templates`)",
     ),
     Layer(
         2,
@@ -65,10 +67,10 @@ LAYERS = (
         "centred mid-ranks and the one constant-channel rule (`_ranks`); the "
         "measures (eq. 5-8, Kendall, Gini, Blomqvist, lagged Spearman); "
         "marginal quantiles; segments, velocity and time channels, the block "
-        "machinery; linear re-sampling of many motions at once (`_resampling`); "
+        "machinery and the pyramid's block weights (`pyramid_weights`); linear re-sampling of many motions at once (`_resampling`); "
         "the t-norm (eq. 10), eq. 11, the SPD geometry and the one metric "
         "table; templates (eq. 9, Frechet), the closed-form leave-one-out "
-        "factor and distances, nearest-template labels; class "
+        "factor and distances; class "
         "locations of held-out scores, the Ledoit-Wolf weight and one shrunk "
         "covariance shared by the classes (`SharedCovariance`); the metrics "
         "(`metrics._recognition`: recognition and open-set scores of motions and "
@@ -83,14 +85,15 @@ LAYERS = (
             "classification",
             "matrices",
             "nearest",
+            "fusion",
             "rejection",
             "features",
             "recognizer",
             "baselines",
         ),
         "`LowPassResampler`; `CopulaTemplateClassifier` (the paper only); "
-        "`CopulaMatrices`, `MarginalQuantiles`; `NearestTemplate`, "
-        "`DistanceFusion`; `OpenSetClassifier`; `DependenceFeatures`; "
+        "`CopulaMatrices`, `MarginalQuantiles`; `NearestTemplate` and the "
+        "template protocol; `DistanceFusion` (`fusion`); `OpenSetClassifier`; `DependenceFeatures`; "
         "`CopulaRecognizer` (the `recognizer` package: its view table, views "
         "transformer, leave-one-out ridge, pooled vote and estimator, a module "
         "each); the paper's baselines",

@@ -17,6 +17,7 @@ import numpy as np
 
 from . import dependence
 from ._sequences import motion_lengths
+from .distances import _weights
 from .marginals import quantiles_validated
 
 __all__ = [
@@ -24,6 +25,7 @@ __all__ = [
     "check_pyramid",
     "check_pyramid_motions",
     "pyramid_blocks",
+    "pyramid_weights",
     "segment_bounds",
     "split_segments",
     "with_time",
@@ -246,6 +248,50 @@ def pyramid_blocks(
                 values = quantiles_validated(segment, n_quantiles)
                 marginal.append(("marginal", None, level, s, values))
     return blocks + marginal
+
+
+def pyramid_weights(pyramid, level_weights=None, n_measures=1):
+    """Block weights of a temporal pyramid: each level's mean segment.
+
+    The blocks are in the order of :class:`skcopula.CopulaMatrices` (level,
+    segment, measure). Level ``L`` of weight ``w_L`` (normalised to sum 1)
+    gives each of its ``L`` segments and ``n_measures`` measures the weight
+    ``w_L / (L * n_measures)``: a distance summed with these weights is the
+    mean segment distance of every level, averaged over the measures, the
+    levels weighted by ``level_weights``.
+
+    Parameters
+    ----------
+    pyramid : sequence of int
+        Levels (number of equal segments), e.g. ``(1, 2, 4)``.
+    level_weights : array-like of shape (len(pyramid),), default=None
+        Non-negative weights of the levels; None weighs them equally.
+    n_measures : int, default=1
+        Number of measures (dependence blocks per segment).
+
+    Returns
+    -------
+    weights : ndarray of shape (sum(pyramid) * n_measures,)
+        They sum to 1.
+
+    Examples
+    --------
+    >>> from skcopula import pyramid_weights
+    >>> pyramid_weights((1, 2)).tolist()
+    [0.5, 0.25, 0.25]
+    """
+    levels = check_pyramid(pyramid)
+    if isinstance(n_measures, bool) or not isinstance(n_measures, int | np.integer):
+        raise ValueError(f"n_measures must be an integer >= 1; got {n_measures!r}.")
+    if n_measures < 1:
+        raise ValueError(f"n_measures must be an integer >= 1; got {n_measures!r}.")
+    w = _weights(level_weights, len(levels), "level_weights")
+    return np.concatenate(
+        [
+            np.full(level * n_measures, wl / level / n_measures)
+            for level, wl in zip(levels, w, strict=True)
+        ]
+    )
 
 
 def map_chunks(func, motions, n_jobs=None):

@@ -19,14 +19,13 @@ from sklearn.utils.validation import check_is_fitted
 from ._compat import Interval, MotionInputMixin, StrOptions, _fit_context
 from ._segments import map_chunks
 from ._sequences import encode_sequence_labels, motion_slices, validate_motions
+from ._unknown import nearest_labels, resolve_unknown_label
 from .dependence import MEASURES, _dependence_validated
 from .distances import _check_t, template_thresholds, tnorm_distances
 from .nearest import TemplateClassifierMixin
 from .rejection import OpenSetMixin, model_can_reject
 from .templates import (
     class_weights,
-    nearest_labels,
-    resolve_unknown_label,
     training_leave_one_out_distances,
     weighted_templates,
 )

@@ -40,6 +40,10 @@ _THIRD_PARTY = (
     "sklearn.tree._tree.Tree",  # the trees of CopulaRecognizer's "trees" expert
 )
 
+#: The paths at which 0.2.0 defined classes that have moved since; the old
+#: modules re-export them, so the files 0.2.0 saved name types that still load.
+_MOVED = ("skcopula.nearest.DistanceFusion",)
+
 _FORMAT = "skcopula-model"
 
 
@@ -75,10 +79,11 @@ def _refused(found):
 def trusted_types():
     """The types :func:`load_model` accepts beyond skops' defaults.
 
-    Every class defined in a module of skcopula, and the third-party classes
-    its estimators hold (hmmlearn's ``GaussianHMM`` and its convergence
-    monitor, scikit-learn's tree structure of ``CopulaRecognizer``'s trees
-    expert).
+    Every class defined in a module of skcopula (and, for a class that has
+    moved since 0.2.0, the path at which 0.2.0 saved it), and the
+    third-party classes its estimators hold (hmmlearn's ``GaussianHMM`` and
+    its convergence monitor, scikit-learn's tree structure of
+    ``CopulaRecognizer``'s trees expert).
 
     Returns
     -------
@@ -93,7 +98,7 @@ def trusted_types():
     """
     import skcopula
 
-    names = set(_THIRD_PARTY)
+    names = set(_THIRD_PARTY) | set(_MOVED)
     for info in pkgutil.walk_packages(skcopula.__path__, "skcopula."):
         try:
             module = importlib.import_module(info.name)

@@ -44,11 +44,7 @@ from ._covariance import class_locations
 from ._persistence import VersionedPickleMixin
 from ._scores import rejection_matrix, score_matrix
 from ._sequences import check_sequence_labels
-from .templates import (
-    open_set_correct,
-    resolve_unknown_label,
-    with_unknown,
-)
+from ._unknown import open_set_correct, resolve_unknown_label, with_unknown
 
 __all__ = ["OpenSetClassifier", "OpenSetMixin"]
 

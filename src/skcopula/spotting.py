@@ -44,10 +44,10 @@ from sklearn.utils.validation import check_is_fitted
 
 from ._compat import final_estimator
 from ._sequences import check_sequence_labels, motion_lengths, validate_motions
+from ._unknown import resolve_unknown_label
 from .metrics import events_to_frames
 from .recognizer import CopulaRecognizer
 from .rejection import OpenSetClassifier
-from .templates import resolve_unknown_label
 
 __all__ = ["EVENT_COLUMNS", "MotionSpotter", "idle_windows"]
 

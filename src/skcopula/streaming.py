@@ -32,12 +32,13 @@ from sklearn.pipeline import Pipeline
 from sklearn.utils.validation import check_is_fitted
 
 from ._compat import final_estimator
+from ._unknown import nearest_labels
 from .classification import CopulaTemplateClassifier
 from .dependence import spearman_from_ranks, spearman_matrix
 from .distances import tnorm_distances
 from .exceptions import SkcopulaWarning
-from .nearest import DistanceFusion, NearestTemplate
-from .templates import nearest_labels
+from .fusion import DistanceFusion
+from .nearest import NearestTemplate
 
 __all__ = ["INCREMENTAL_MAX_HOP", "StreamingRecognizer"]
 

@@ -28,12 +28,13 @@ from dataclasses import dataclass
 
 from sklearn.pipeline import make_pipeline
 
+from .._segments import pyramid_weights
 from ..classification import CopulaTemplateClassifier
+from ..fusion import DistanceFusion
 from ..matrices import CopulaMatrices, MarginalQuantiles
-from ..nearest import DistanceFusion, NearestTemplate
+from ..nearest import NearestTemplate
 from ..preprocessing import LowPassResampler
 from ..rejection import OpenSetClassifier
-from ..templates import pyramid_weights
 
 __all__ = [
     "Method",

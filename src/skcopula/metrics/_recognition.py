@@ -20,7 +20,7 @@ from sklearn.utils.validation import check_consistent_length
 
 from .._compat import _BaseScorer, final_estimator, through_steps
 from .._scores import score_matrix
-from ..templates import open_set_correct
+from .._unknown import open_set_correct
 
 __all__ = [
     "known_rejection_rate",
