@@ -206,7 +206,9 @@ def test_save_model_refuses_what_load_model_refuses(tmp_path, data):
 def test_load_model_reads_a_fusion_saved_by_0_2_0():
     """A DistanceFusion that 0.2.0's save_model wrote (its type named
     skcopula.nearest.DistanceFusion, where the class then lived) loads with
-    load_model and gives the distances it gave then."""
+    load_model and gives the distances it gave then. (The file's members are
+    those 0.2.0 wrote; only its zip is deflated, to keep the repository
+    small.)"""
     from pathlib import Path
 
     from skcopula import DistanceFusion
@@ -221,4 +223,37 @@ def test_load_model_reads_a_fusion_saved_by_0_2_0():
         model = load_model(path)
     assert type(model) is DistanceFusion
     X, _ = saved_motions()
-    assert_array_equal(model.transform(X), expected["distances"])
+    # within rounding, as the pickle of 0.2.0 (test_persistence_version)
+    np.testing.assert_allclose(
+        model.transform(X), expected["distances"], rtol=1e-12, atol=0
+    )
+
+
+def test_load_model_reads_a_recognizer_saved_by_0_2_0():
+    """A CopulaRecognizer that 0.2.0's save_model wrote, when the recogniser
+    was one module (skcopula.recognizer.CopulaRecognizer, _CopulaViews,
+    _PooledVote), loads with load_model and gives the decisions and labels
+    it gave then (the model of tests/data/recognizer-0.2.0.pkl; the file's
+    members as 0.2.0 wrote them, its zip deflated)."""
+    from pathlib import Path
+
+    data = Path(__file__).parent / "data"
+    path = data / "recognizer-0.2.0.skops"
+    expected = np.load(data / "recognizer-0.2.0.npz")
+    assert {
+        "skcopula.recognizer.CopulaRecognizer",
+        "skcopula.recognizer._CopulaViews",
+        "skcopula.recognizer._PooledVote",
+    } <= set(skops_io.get_untrusted_types(file=path))
+    with warnings.catch_warnings():
+        if skcopula._version.__version__ != str(expected["version"]):
+            warnings.simplefilter("ignore", InconsistentVersionWarning)
+        model = load_model(path)
+    assert type(model) is skcopula.CopulaRecognizer
+    X, _ = saved_motions()
+    # Within rounding, as the pickle of 0.2.0: the linear part is now summed
+    # row by row (einsum) where 0.2.0 took a matrix product of one row.
+    np.testing.assert_allclose(
+        model.decision_function(X), expected["decision"], rtol=1e-12, atol=1e-12
+    )
+    assert np.array_equal(model.predict(X).astype(str), expected["predict"])

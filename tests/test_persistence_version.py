@@ -186,9 +186,10 @@ def test_recognizer_pickled_before_the_package_split_loads_and_predicts_the_same
 
 def test_fusion_pickled_at_its_old_path_loads_and_gives_the_same_distances():
     """A DistanceFusion pickled by 0.2.0, when it was defined in skcopula.nearest
-    (CopulaMatrices then NearestTemplate, MarginalQuantiles(n_quantiles=3) then
-    NearestTemplate("minkowski"), weights 1 and 0.5), loads unchanged from the
-    bytes 0.2.0 wrote and gives the distances and labels it gave then."""
+    (CopulaMatrices(pyramid=(1, 2)) then NearestTemplate with the pyramid's
+    weights, MarginalQuantiles(n_quantiles=3) then NearestTemplate("minkowski"),
+    weights 1 and 0.5), loads unchanged from the bytes 0.2.0 wrote and gives
+    the distances and labels it gave then."""
     from pathlib import Path
 
     from skcopula import DistanceFusion
@@ -205,8 +206,15 @@ def test_fusion_pickled_at_its_old_path_loads_and_gives_the_same_distances():
         model = pickle.loads(raw)
     assert type(model) is DistanceFusion
     X, y = saved_motions()
-    assert np.array_equal(model.transform(X), expected["distances"])
-    assert np.array_equal(model.leave_one_out_distances(X, y), expected["loo"])
+    # Within rounding, not bit for bit: the Spearman matrices of 0.2.0 differ
+    # from today's in the last bit (at most 6e-16 relative), as a fusion
+    # refitted by each version shows; the pickle is not the cause.
+    np.testing.assert_allclose(
+        model.transform(X), expected["distances"], rtol=1e-12, atol=0
+    )
+    np.testing.assert_allclose(
+        model.leave_one_out_distances(X, y), expected["loo"], rtol=1e-12, atol=0
+    )
     assert np.array_equal(model.predict(X).astype(str), expected["predict"])
     # and pickled again, it names the class where it now lives
     assert b"skcopula.fusion" in pickle.dumps(model)

@@ -42,7 +42,12 @@ _THIRD_PARTY = (
 
 #: The paths at which 0.2.0 defined classes that have moved since; the old
 #: modules re-export them, so the files 0.2.0 saved name types that still load.
-_MOVED = ("skcopula.nearest.DistanceFusion",)
+_MOVED = (
+    "skcopula.nearest.DistanceFusion",
+    "skcopula.recognizer.CopulaRecognizer",
+    "skcopula.recognizer._CopulaViews",
+    "skcopula.recognizer._PooledVote",
+)
 
 _FORMAT = "skcopula-model"
 
