@@ -23,6 +23,11 @@ _BATCH_BYTES = 16 * 2**20
 _BATCH_COPIES = 8
 
 
+def _budget():
+    """Bytes of one batch: ``_BATCH_BYTES``, or less under ``working_memory``."""
+    return min(_BATCH_BYTES, get_config()["working_memory"] * 2**20)
+
+
 def _batches(n_motions, values_per_motion):
     """Slices of consecutive motions whose working memory fits in one batch.
 
@@ -32,9 +37,8 @@ def _batches(n_motions, values_per_motion):
     :func:`sklearn.set_config`), at least one. Every motion's features
     depend on that motion alone, so the batches change no value.
     """
-    budget = min(_BATCH_BYTES, get_config()["working_memory"] * 2**20)
     per_motion = 8 * _BATCH_COPIES * max(1, values_per_motion)
-    return motion_slices(n_motions, per_motion, budget, _BATCH)
+    return motion_slices(n_motions, per_motion, _budget(), _BATCH)
 
 
 class _CopulaViews(TransformerMixin, BaseEstimator):
@@ -101,8 +105,13 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         return _batches(n_motions, values)
 
     def _feature_chunks(self, n_motions):
-        """Slices of motions whose features fit in one batch's working memory."""
-        return motion_slices(n_motions, 8 * self.n_features_out_, _BATCH_BYTES)
+        """Slices of motions whose features fit in one batch's working memory.
+
+        The same budget as :meth:`_batches` (so ``working_memory`` bounds
+        the vote's chunks too); every motion's decision depends on that
+        motion alone, so the chunks change no value.
+        """
+        return motion_slices(n_motions, 8 * self.n_features_out_, _budget())
 
     def _unscaled(self, motions):
         motions, _ = check_motions(motions)
