@@ -132,6 +132,13 @@ def idle_windows(
     return out
 
 
+def _finite_number(value):
+    """A real, finite number (not a bool)."""
+    return (
+        isinstance(value, Real) and not isinstance(value, bool) and np.isfinite(value)
+    )
+
+
 class MotionSpotter(BaseEstimator):
     """Find, label and delimit the motions of a whole recording.
 
@@ -299,25 +306,13 @@ class MotionSpotter(BaseEstimator):
                 "scales must be a non-empty sequence of quantiles in [0, 1] of the "
                 f"training lengths; got {self.scales!r}."
             )
-        for name, low, high, _ in (
-            ("stride", 0.0, 1.0, True),
-            ("duration_tolerance", 0.0, np.inf, False),
-            ("max_overlap", 0.0, 1.0, False),
+        for name, inside, what in (
+            ("stride", lambda v: 0 < v <= 1, "a fraction in (0, 1]"),
+            ("duration_tolerance", lambda v: v >= 0, "a number >= 0"),
+            ("max_overlap", lambda v: 0 <= v < 1, "a fraction in [0, 1)"),
         ):
             v = getattr(self, name)
-            ok = isinstance(v, Real) and not isinstance(v, bool) and np.isfinite(v)
-            if name == "stride":
-                ok = ok and low < v <= high
-            elif name == "max_overlap":
-                ok = ok and low <= v < high
-            else:
-                ok = ok and v >= low
-            if not ok:
-                what = {
-                    "stride": "a fraction in (0, 1]",
-                    "duration_tolerance": "a number >= 0",
-                    "max_overlap": "a fraction in [0, 1)",
-                }[name]
+            if not (_finite_number(v) and inside(v)):
                 raise ValueError(f"{name} must be {what}; got {v!r}.")
         d = self.delay
         if d is not None and (
@@ -325,12 +320,7 @@ class MotionSpotter(BaseEstimator):
         ):
             raise ValueError(f"delay must be None or an integer >= 0; got {d!r}.")
         r = self.activity_rate
-        if r is not None and (
-            not isinstance(r, Real)
-            or isinstance(r, bool)
-            or not np.isfinite(r)
-            or not 0 <= r < 1
-        ):
+        if r is not None and not (_finite_number(r) and 0 <= r < 1):
             raise ValueError(
                 f"activity_rate must be None or a fraction in [0, 1); got {r!r}."
             )
