@@ -37,6 +37,15 @@ SEGMENT_LEVELS = (2, 4)
 #: Quantiles per channel: whole motion and increments, and per segment.
 N_QUANTILES = 5
 N_SEGMENT_QUANTILES = 3
+#: The "dependence" view's copula image: the empirical copula of every pair
+#: among the channels and their velocities at the grid points ``(u, v)`` of
+#: these levels (3 x 3 values a pair), ...
+IMAGE_LEVELS = (0.25, 0.5, 0.75)
+#: ... for motions of at most this many channels (2 m channels and
+#: velocities give m (2 m - 1) pairs: 66 pairs, 594 columns, at 6 channels;
+#: at 24 channels the image would be 10 152 columns, see
+#: ``docs/recognizer.md``).
+IMAGE_MAX_CHANNELS = 6
 
 
 class View(NamedTuple):
@@ -149,7 +158,70 @@ def _ranks(batch):
 def _dependence(batch):
     gram = _ranks(batch)[1]
     iu = np.triu_indices(gram.shape[1], k=1)
-    return gram[:, iu[0], iu[1]]
+    rho = gram[:, iu[0], iu[1]]
+    if batch.views.n_features_in_ > IMAGE_MAX_CHANNELS:
+        return rho
+    return np.concatenate([rho, copula_image(batch.velocity)], axis=1)
+
+
+def copula_image(V, levels=IMAGE_LEVELS):
+    """The empirical copula of every pair of channels at a grid of points.
+
+    For channels ``a < b`` of a motion of ``n`` frames, the paper's
+    empirical copula (eq. 5; Deheuvels 1979) at ``(i / n, j / n)`` with
+    ``i = floor(u n)`` and ``j = floor(v n)`` for every ``u`` and ``v`` in
+    ``levels``: the share of frames at or below the ``i``-th smallest value
+    of ``a`` and the ``j``-th smallest of ``b``, ties included. A rank-space
+    picture of how the two channels move together, coarser than the full
+    grid and finer than their Spearman's rho (a functional of it, eq. 8).
+
+    Parameters
+    ----------
+    V : ndarray of shape (n_motions, n_frames, k)
+        Validated motions (here: positions and velocities).
+    levels : sequence of float in (0, 1]
+        The grid's levels ``u``; ``floor(u n)`` must be at least 1.
+
+    Returns
+    -------
+    image : ndarray of shape (n_motions, k (k - 1) / 2 * len(levels) ** 2)
+        Pair by pair (``a < b`` in row-major order), ``u`` then ``v``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula.recognizer._views import copula_image
+    >>> V = np.array([[[1.0, 3.0], [2.0, 1.0], [3.0, 2.0], [4.0, 4.0]]])
+    >>> copula_image(V, levels=(0.5,)).tolist()  # frames 2 of 4: x <= 2, y <= 2
+    [[0.25]]
+    """
+    n, T, k = V.shape
+    order = np.floor(np.asarray(levels) * T).astype(np.intp)  # i = floor(u n)
+    below = V[:, :, np.newaxis, :] <= np.sort(V, axis=1)[:, order - 1][:, np.newaxis]
+    below = below.astype(np.float64)  # (n, T, levels, k)
+    grid = np.einsum("ntia,ntjb->nabij", below, below) / T
+    a, b = np.triu_indices(k, k=1)
+    return grid[:, a, b].reshape(n, -1)
+
+
+def _image_width(m):
+    k = 2 * m
+    return 0 if m > IMAGE_MAX_CHANNELS else k * (k - 1) // 2 * len(IMAGE_LEVELS) ** 2
+
+
+def _dependence_names(views, channels):
+    names = list(views.dependence_.get_feature_names_out(channels))
+    if len(channels) > IMAGE_MAX_CHANNELS:
+        return names
+    series = _velocity_names(channels)
+    levels = [f"{u:g}" for u in IMAGE_LEVELS]
+    return names + [
+        f"C[{series[a]},{series[b]}]@{u},{v}"
+        for a in range(len(series))
+        for b in range(a + 1, len(series))
+        for u in levels
+        for v in levels
+    ]
 
 
 def _autocorrelation(batch):
@@ -224,8 +296,8 @@ def _increment_names(views, channels):
 VIEW_TABLE = {
     "dependence": View(
         features=_dependence,
-        names=lambda views, channels: views.dependence_.get_feature_names_out(channels),
-        width=lambda views, m: views.dependence_.n_features_out_,
+        names=_dependence_names,
+        width=lambda views, m: views.dependence_.n_features_out_ + _image_width(m),
     ),
     "lagged": View(
         features=lambda batch: batch.views.lagged_.transform(batch.positions),
