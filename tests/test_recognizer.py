@@ -365,7 +365,9 @@ def test_recognizer_views_subset():
     model = CopulaRecognizer(views=("quantiles", "dependence")).fit(X, y)
     assert len(model.view_slices_) == 2
     assert model.feature_names_out_[0].startswith("q")
-    assert model.feature_names_out_[-1].startswith("rho[")
+    # the dependence view: Spearman's rho, then (3 channels) the copula image
+    assert model.feature_names_out_[model.view_slices_[1]][0].startswith("rho[")
+    assert model.feature_names_out_[-1] == "C[d(ch1),d(ch2)]@0.75,0.75"
 
 
 def test_recognizer_recognises_an_easy_generated_set():
@@ -682,7 +684,9 @@ def test_recognizer_dependence_view_equals_dependence_features(quantised, length
     F = views.transform(X) * views.scale_
     Z = views.resampler_.transform(X)
     dependence, serial = views.view_slices_
-    assert np.array_equal(F[:, dependence], views.dependence_.transform(Z))
+    rho = views.dependence_.n_features_out_  # then the copula image (3 channels)
+    assert np.array_equal(F[:, dependence][:, :rho], views.dependence_.transform(Z))
+    assert dependence.stop - dependence.start == rho + 15 * 9
     S = views.serial_resampler_.transform(X)
     expected = _rank_autocorrelation(S, views.serial_lags_)
     assert np.array_equal(F[:, serial], expected)
@@ -727,3 +731,85 @@ def test_recognizer_features_are_scale_free_at_huge_magnitudes(scale):
         atol=1e-9,
     )
     assert (huge.predict(X * scale) == small.predict(X)).all()
+
+
+def _image_reference(x, y, levels):
+    """C_n(i/n, j/n), i = floor(u n): a count of frames, pair by pair."""
+    n = len(x)
+    out = []
+    for u in levels:
+        for v in levels:
+            tx = np.sort(x)[int(np.floor(u * n)) - 1]
+            ty = np.sort(y)[int(np.floor(v * n)) - 1]
+            out.append(np.count_nonzero((x <= tx) & (y <= ty)) / n)
+    return out
+
+
+@pytest.mark.parametrize("ties", [False, True])
+def test_copula_image_is_the_empirical_copula_on_its_grid(ties):
+    """Every pair's image: a count of frames, and eq. 5's grid at those points."""
+    from skcopula.dependence import empirical_copula
+    from skcopula.recognizer._views import IMAGE_LEVELS, copula_image
+
+    rng = np.random.default_rng(3)
+    V = rng.normal(size=(2, 63, 4))
+    if ties:
+        V = np.round(2 * V)
+    image = copula_image(V)
+    assert image.shape == (2, 6 * 9)
+    n = 63
+    idx = [int(np.floor(u * n)) for u in IMAGE_LEVELS]
+    for k in range(2):
+        pairs = [(a, b) for a in range(4) for b in range(a + 1, 4)]
+        counted = [
+            c
+            for a, b in pairs
+            for c in _image_reference(V[k, :, a], V[k, :, b], IMAGE_LEVELS)
+        ]
+        eq5 = [
+            empirical_copula(V[k, :, a], V[k, :, b])[i - 1, j - 1]
+            for a, b in pairs
+            for i in idx
+            for j in idx
+        ]
+        assert np.allclose(image[k], counted, rtol=0, atol=1e-15)
+        assert np.allclose(image[k], eq5, rtol=0, atol=1e-15)
+
+
+def test_copula_image_of_monotone_pairs_is_the_frechet_bounds():
+    """y = x gives M(u, v) = min(u, v), y = -x gives W(u, v) = max(u + v - 1, 0)."""
+    from skcopula.recognizer._views import copula_image
+
+    x = np.random.default_rng(0).permutation(40).astype(float)
+    V = np.stack([x, 2 * x + 1, -x], axis=1)[np.newaxis]  # (1, 40, 3)
+    levels = (0.25, 0.5, 0.75)
+    image = copula_image(V, levels=levels).reshape(3, 3, 3)  # pairs (0,1) (0,2) (1,2)
+    grid = np.array(levels) * 40 / 40  # floor(u n) / n: exact at n = 40
+    u, v = np.meshgrid(grid, grid, indexing="ij")
+    assert np.array_equal(image[0], np.minimum(u, v))
+    assert np.allclose(image[1], np.maximum(u + v - 1, 0), rtol=0, atol=1e-15)
+    assert np.allclose(image[2], np.maximum(u + v - 1, 0), rtol=0, atol=1e-15)
+
+
+def test_recognizer_copula_image_up_to_six_channels():
+    """The dependence view holds the image of every pair at <= 6 channels only."""
+    from skcopula._segments import with_velocity
+    from skcopula.recognizer._views import IMAGE_MAX_CHANNELS, copula_image
+
+    for m in (2, IMAGE_MAX_CHANNELS, IMAGE_MAX_CHANNELS + 1):
+        X, y = _data(n_channels=m, per_class=2)
+        model = CopulaRecognizer(views=("dependence",)).fit(X, y)
+        views = model.pipeline_["views"]
+        F = views.transform(X)
+        Z = views.resampler_.transform(X)
+        rho = views.dependence_.transform(Z)
+        names = model.feature_names_out_
+        if m > IMAGE_MAX_CHANNELS:
+            assert np.array_equal(F, rho)
+            assert not any(n.startswith("C[") for n in names)
+        else:
+            image = copula_image(with_velocity(Z))
+            assert np.array_equal(F, np.concatenate([rho, image], axis=1))
+            k = 2 * m
+            assert F.shape[1] - rho.shape[1] == k * (k - 1) // 2 * 9
+            assert names[rho.shape[1]] == "C[ch0,ch1]@0.25,0.25"
