@@ -10,7 +10,11 @@ marginals (Sklar's theorem splits a distribution into both):
     Spearman's rho between every pair of channels, of channels with their
     velocities (first differences) and of every channel with time (its
     trend), over the whole motion (:class:`~skcopula.DependenceFeatures`
-    with ``time_channel=True, velocity=True``).
+    with ``time_channel=True, velocity=True``); with at most
+    ``IMAGE_MAX_CHANNELS`` (6) channels also the *copula image* of every
+    pair of channels and velocities, their empirical copula (the paper's
+    eq. 5) at a 3 x 3 grid of points (``IMAGE_LEVELS``; the shape of the
+    path in rank space, of which rho is one number).
 ``"lagged"``
     Spearman's rho of every channel now against every channel 10% and 25%
     of the motion later (which channel leads which), with the same-time
@@ -66,6 +70,8 @@ from ._ridge import DEFAULT_ALPHAS, loo_ridge
 from ._serial import SERIAL_MAX_POINTS, serial_lags
 from ._transformer import _CopulaViews
 from ._views import (
+    IMAGE_LEVELS,
+    IMAGE_MAX_CHANNELS,
     INCREMENT_SCALES,
     LAGS,
     N_QUANTILES,

@@ -26,7 +26,7 @@ from ..marginals import quantile_levels, quantiles_validated
 from ..preprocessing import low_pass
 from ._serial import _rank_autocorrelation, _serial_ranks
 
-__all__ = ["VIEWS", "VIEW_TABLE", "View", "ViewBatch"]
+__all__ = ["VIEWS", "VIEW_TABLE", "View", "ViewBatch", "copula_image"]
 
 #: Lags of the "lagged" view, fractions of the motion length.
 LAGS = (0.1, 0.25)
