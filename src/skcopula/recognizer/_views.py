@@ -196,12 +196,15 @@ def copula_image(V, levels=IMAGE_LEVELS):
     [[0.25]]
     """
     n, T, k = V.shape
+    g = len(levels)
     order = np.floor(np.asarray(levels) * T).astype(np.intp)  # i = floor(u n)
     below = V[:, :, np.newaxis, :] <= np.sort(V, axis=1)[:, order - 1][:, np.newaxis]
-    below = below.astype(np.float64)  # (n, T, levels, k)
-    grid = np.einsum("ntia,ntjb->nabij", below, below) / T
+    below = below.reshape(n, T, g * k).astype(np.float64)  # columns (level, channel)
+    # counts of frames, exact in floating point whatever the order of the sums
+    counts = np.matmul(below.transpose(0, 2, 1), below).reshape(n, g, k, g, k)
+    counts = counts.transpose(0, 2, 4, 1, 3)  # (n, a, b, u, v)
     a, b = np.triu_indices(k, k=1)
-    return grid[:, a, b].reshape(n, -1)
+    return counts[:, a, b].reshape(n, -1) / T
 
 
 def _image_width(m):
