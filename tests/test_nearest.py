@@ -162,3 +162,23 @@ def test_nearest_template_refuses_other_block_shapes():
     nt = NearestTemplate().fit(M, y)
     with pytest.raises(ValueError, match="blocks of shape"):
         nt.predict(M[:, :, :2, :2])
+
+
+@pytest.mark.parametrize("fitted_form", ["3-D", "4-D"])
+def test_nearest_template_takes_one_block_in_either_form(fitted_form):
+    """Fitted on one block as (n, d, d) or (n, 1, d, d), it gives the same
+    distances for the other form (0.2.0's CopulaMatrices gave the second)."""
+    X, y = _dataset(n_per_class=3)
+    M = CopulaMatrices().fit_transform(X)
+    forms = {"3-D": M, "4-D": M[:, np.newaxis]}
+    other = forms["4-D" if fitted_form == "3-D" else "3-D"]
+    nt = NearestTemplate().fit(forms[fitted_form], y)
+    expected = nt.transform(forms[fitted_form])
+    np.testing.assert_array_equal(nt.transform(other), expected)
+    np.testing.assert_array_equal(
+        nt.leave_one_out_distances(other, y),
+        nt.leave_one_out_distances(forms[fitted_form], y),
+    )
+    # a block of another shape in the other form is still refused
+    with pytest.raises(ValueError, match=r"X has \d features, but NearestTemplate"):
+        nt.predict(other[..., :2, :2])

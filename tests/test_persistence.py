@@ -257,3 +257,22 @@ def test_load_model_reads_a_recognizer_saved_by_0_2_0():
         model.decision_function(X), expected["decision"], rtol=1e-12, atol=1e-12
     )
     assert np.array_equal(model.predict(X).astype(str), expected["predict"])
+
+
+def test_load_model_reads_a_one_block_template_pipeline_saved_by_0_2_0():
+    """make_pipeline(CopulaMatrices(), NearestTemplate()) that 0.2.0's
+    save_model wrote, when one block came out as (n, 1, d, d), loads with
+    load_model and gives the distances and labels it gave then (the model of
+    tests/data/templates-0.2.0.pkl, made as test_persistence_version says;
+    the file's members as 0.2.0 wrote them, its zip deflated)."""
+    from pathlib import Path
+
+    data = Path(__file__).parent / "data"
+    expected = np.load(data / "templates-0.2.0.npz")
+    with warnings.catch_warnings():
+        if skcopula._version.__version__ != str(expected["version"]):
+            warnings.simplefilter("ignore", InconsistentVersionWarning)
+        model = load_model(data / "templates-0.2.0.skops")
+    X, _ = saved_motions()
+    np.testing.assert_array_equal(model.transform(X), expected["distances"])
+    assert np.array_equal(model.predict(X).astype(str), expected["predict"])

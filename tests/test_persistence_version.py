@@ -218,3 +218,36 @@ def test_fusion_pickled_at_its_old_path_loads_and_gives_the_same_distances():
     assert np.array_equal(model.predict(X).astype(str), expected["predict"])
     # and pickled again, it names the class where it now lives
     assert b"skcopula.fusion" in pickle.dumps(model)
+
+
+def test_one_block_template_pipeline_pickled_by_0_2_0_predicts_the_same():
+    """make_pipeline(CopulaMatrices(), NearestTemplate()) pickled by 0.2.0,
+    when one block came out as (n, 1, d, d) (it is (n, d, d) since), loads
+    and gives the distances, leave-one-out distances and labels it gave then.
+
+    tests/data/templates-0.2.0.{pkl,skops,npz} were written by the 0.2.0
+    release code (e63c6d4, in a worktree first on PYTHONPATH): that pipeline
+    fitted on ``saved_motions()``, ``pickle.dumps`` of it, ``save_model`` of
+    it (the zip re-deflated), and its ``transform``, the leave-one-out
+    distances of ``template_leave_one_out_distances`` and ``predict`` on the
+    same motions."""
+    from pathlib import Path
+
+    from skcopula import CopulaMatrices
+    from skcopula.nearest import template_leave_one_out_distances
+
+    data = Path(__file__).parent / "data"
+    expected = np.load(data / "templates-0.2.0.npz")
+    X, y = saved_motions()
+    with warnings.catch_warnings():
+        if skcopula.__version__ != str(expected["version"]):
+            warnings.simplefilter("ignore", InconsistentVersionWarning)
+        model = pickle.loads((data / "templates-0.2.0.pkl").read_bytes())
+    # fitted on the old form, given the new one
+    assert model[-1].n_features_in_ == 1
+    assert CopulaMatrices().fit(X).transform(X).shape == (15, 2, 2)
+    np.testing.assert_array_equal(model.transform(X), expected["distances"])
+    np.testing.assert_array_equal(
+        template_leave_one_out_distances(model, X, y), expected["loo"]
+    )
+    assert np.array_equal(model.predict(X).astype(str), expected["predict"])

@@ -175,7 +175,10 @@ class NearestTemplate(TemplateClassifierMixin, BaseEstimator):
     -----
     ``X`` is a stack ``(n, n_blocks, a, b)``; a 3-D ``(n, a, b)`` is one
     block per sample and a 2-D ``(n, f)`` one ``1 x f`` block (a plain
-    nearest centroid under the t-norm). The SPD metrics warn when a
+    nearest centroid under the t-norm). Fitted on one block per sample, it
+    takes it in either form, ``(n, a, b)`` or ``(n, 1, a, b)``: the pipelines
+    saved by 0.2.0, whose :class:`skcopula.CopulaMatrices` gave the second,
+    predict as they did. The SPD metrics warn when a
     training matrix is singular (its smallest eigenvalue below 1e-6): its
     logarithm is then dominated by the eigenvalue floor and the distances
     collapse; shrink the matrices.
@@ -210,6 +213,8 @@ class NearestTemplate(TemplateClassifierMixin, BaseEstimator):
 
     def _stack(self, X, *, reset):
         """``X`` as a validated float stack ``(n, n_blocks, a, b)``."""
+        if not reset:
+            X = self._one_block_as_fitted(X)
         X = validate_data(self, X, reset=reset, allow_nd=True, dtype=np.float64)
         if X.ndim == 2:
             X = X[:, np.newaxis, np.newaxis, :]
@@ -227,6 +232,26 @@ class NearestTemplate(TemplateClassifierMixin, BaseEstimator):
                 f"X holds blocks of shape {X.shape[1:]}, but {type(self).__name__} "
                 f"was fitted on blocks of shape {self._block_shape}."
             )
+        return X
+
+    def _one_block_as_fitted(self, X):
+        """One block per sample in the form ``fit`` saw: (n, a, b) or (n, 1, a, b).
+
+        Both forms are one block per sample, but ``n_features_in_`` (their
+        ``shape[1]``) differs. Up to 0.2.0 :class:`skcopula.CopulaMatrices`
+        gave ``(n, 1, d, d)`` for one block and it gives ``(n, d, d)`` since,
+        so a pipeline fitted by 0.2.0 hands its template the other form; the
+        state cannot tell (the version stamp and the fitted attributes are
+        those of a stack of one block given today), so either form is taken.
+        """
+        shape = tuple(getattr(X, "shape", ()))
+        fitted = self._block_shape
+        if fitted[0] != 1 or len(shape) < 2 or shape[1] == self.n_features_in_:
+            return X
+        if len(shape) == 3 and shape[1:] == fitted[1:]:
+            return X[:, np.newaxis]
+        if len(shape) == 4 and shape[1:] == fitted:
+            return X[:, 0]
         return X
 
     def _check_spd(self, X):

@@ -15,6 +15,13 @@ recordings are read the same way (``skcopula predict`` does this), and the
 skcopula version that wrote it (every estimator also carries its version
 and warns when another version loads it).
 
+The files (and pickles) 0.2.0 wrote load and predict as they did then: the
+classes that have moved since are still importable where 0.2.0 saved them
+(and trusted there), and a 0.2.0 pipeline of :class:`~skcopula.CopulaMatrices`
+with one block before a :class:`~skcopula.NearestTemplate` still predicts,
+though the matrices now come out as ``(n, d, d)`` instead of
+``(n, 1, d, d)`` (the template takes either form).
+
 Alternative: ``joblib.dump(model, "model.joblib")`` and ``joblib.load``
 work for every estimator of the package and are faster for large models,
 but a joblib file is a pickle: loading one runs whatever code it holds, so
