@@ -6,7 +6,6 @@ import pytest
 
 from skcopula._sequences import (
     check_motions,
-    check_sequence_labels,
     motion_lengths,
     motion_slices,
     n_channels,
@@ -81,32 +80,6 @@ def test_check_motions_allow_nan_keeps_nan_refuses_inf():
         check_motions([np.array([[1.0, np.inf], [2.0, 3.0]])], allow_nan=True)
 
 
-@pytest.mark.parametrize(
-    ("y", "match"),
-    [
-        ([0, 1, 2], "3 labels"),
-        ([[0, 1], [1, 0]], "1-D"),
-        ([0.5, 1.5], "continuous"),
-        ([0.0, np.nan], "NaN"),
-        (None, "requires y to be passed"),
-    ],
-)
-def test_check_sequence_labels_bad_labels_raise(y, match):
-    """Wrong label count, shape, continuous or missing labels are refused."""
-    with pytest.raises(ValueError, match=match):
-        check_sequence_labels(y, 2)
-
-
-def test_check_sequence_labels_one_per_class_does_not_warn():
-    """One motion per class (the paper's protocol) gives no 'regression' warning."""
-    import warnings
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        y = check_sequence_labels(np.arange(30), 30)
-    assert y.shape == (30,)
-
-
 def _fitted_on_columns(columns):
     """A stand-in estimator fitted on DataFrames with ``columns``."""
     from skcopula._sequences import validate_motions
@@ -157,22 +130,6 @@ def test_check_motions_complex_input_refused(X):
     """Complex motions are refused, never silently cast to their real part."""
     with pytest.raises(ValueError, match="Complex data not supported"):
         check_motions(X)
-
-
-@pytest.mark.parametrize("y", [["a", None, "b"], np.array([1, None, 2], dtype=object)])
-def test_check_sequence_labels_none_gives_clear_error(y):
-    """A missing (None) label is named, not numpy's '<' comparison error."""
-    with pytest.raises(ValueError, match=r"y\[1\] is None"):
-        check_sequence_labels(y, 3)
-
-
-def test_check_sequence_labels_column_vector_warns():
-    """A column-vector y is flattened with scikit-learn's DataConversionWarning."""
-    from sklearn.exceptions import DataConversionWarning
-
-    with pytest.warns(DataConversionWarning, match="column-vector y"):
-        y = check_sequence_labels(np.array([[0], [1], [0]]), 3)
-    assert y.shape == (3,)
 
 
 def test_validate_motions_aeon_array_warns_channel_major():

@@ -40,10 +40,10 @@ LAYERS = (
     Layer(
         1,
         "data contract",
-        ("_sequences", "convert", "_scores", "_unknown"),
-        "the one validator of motions and labels (`check_motions`, "
-        "`validate_motions`, `check_sequence_labels` / `encode_sequence_labels`, "
-        "the one label check of every estimator); conversions to and from other "
+        ("_sequences", "_labels", "convert", "_scores", "_unknown"),
+        "the one validator of motions (`check_motions`, `validate_motions`); the "
+        "one label check of every estimator (`_labels`: `check_sequence_labels` / "
+        "`encode_sequence_labels`); conversions to and from other "
         "conventions; the scores of a fitted classifier to every class "
         "(`score_matrix`, `rejection_matrix`), shared by the rejection and the "
         "metrics; the unknown label of open-set predictions (`_unknown`: "

@@ -17,8 +17,9 @@ from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
 from ._compat import Interval, MotionInputMixin, StrOptions, _fit_context
+from ._labels import encode_sequence_labels
 from ._segments import map_chunks
-from ._sequences import encode_sequence_labels, motion_slices, validate_motions
+from ._sequences import motion_slices, validate_motions
 from ._unknown import nearest_labels, resolve_unknown_label
 from .dependence import MEASURES, _dependence_validated
 from .distances import _check_t, template_thresholds, tnorm_distances

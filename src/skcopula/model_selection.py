@@ -37,7 +37,7 @@ from sklearn.model_selection import BaseCrossValidator, StratifiedKFold
 from sklearn.utils import check_random_state
 
 from ._compat import _num_samples
-from ._sequences import check_sequence_labels
+from ._labels import check_sequence_labels
 
 # Deprecated aliases, for one release: import these from skcopula.metrics.
 from .metrics import (  # noqa: F401

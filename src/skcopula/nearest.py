@@ -28,8 +28,8 @@ from ._compat import (
     final_estimator,
     through_steps,
 )
+from ._labels import encode_sequence_labels
 from ._persistence import VersionedPickleMixin
-from ._sequences import encode_sequence_labels
 from ._unknown import nearest_labels
 from .distances import EIGEN_FLOOR, METRICS, _check_t, _weights
 from .exceptions import DegenerateModelWarning

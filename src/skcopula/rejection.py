@@ -41,9 +41,9 @@ from ._compat import (
     through_steps,
 )
 from ._covariance import class_locations
+from ._labels import check_sequence_labels
 from ._persistence import VersionedPickleMixin
 from ._scores import rejection_matrix, score_matrix
-from ._sequences import check_sequence_labels
 from ._unknown import open_set_correct, resolve_unknown_label, with_unknown
 
 __all__ = ["OpenSetClassifier", "OpenSetMixin"]

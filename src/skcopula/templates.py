@@ -15,8 +15,8 @@ weights of a pyramid (:func:`skcopula.pyramid_weights`) with the pyramid in
 import numpy as np
 
 from ._compat import _check_sample_weight
+from ._labels import encode_known_labels
 from ._segments import pyramid_weights
-from ._sequences import encode_known_labels
 from ._unknown import (
     labels_dtype,
     nearest_labels,

@@ -33,13 +33,9 @@ from sklearn.utils.validation import check_is_fitted
 from threadpoolctl import threadpool_limits
 
 from .._compat import MotionInputMixin, _fit_context
+from .._labels import encode_sequence_labels
 from .._persistence import VersionedPickleMixin
-from .._sequences import (
-    encode_sequence_labels,
-    motion_lengths,
-    motion_slices,
-    validate_motions,
-)
+from .._sequences import motion_lengths, motion_slices, validate_motions
 from ..exceptions import DegenerateModelWarning, SkcopulaWarning
 
 __all__ = ["BaseSequenceClassifier"]

@@ -6,7 +6,8 @@ import numpy as np
 import pandas as pd
 from sklearn.utils import Bunch, check_random_state
 
-from .._sequences import check_motions, check_sequence_labels, n_channels
+from .._labels import check_sequence_labels
+from .._sequences import check_motions, n_channels
 
 __all__ = ["make_stream"]
 

@@ -34,7 +34,7 @@ from sklearn.metrics import confusion_matrix
 from sklearn.model_selection import LeaveOneGroupOut, cross_validate
 
 from .._compat import _safe_indexing
-from .._sequences import check_sequence_labels
+from .._labels import check_sequence_labels
 from ..metrics import recognition_rate_scorer
 from ..model_selection import InvertedStratifiedKFold
 from .registry import available_methods, get_method, make_method
