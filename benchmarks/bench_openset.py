@@ -54,7 +54,7 @@ from _harness import DATA, PANEL, has_aeon, load, minirocket_ridge, registered
 from sklearn.pipeline import make_pipeline
 
 from skcopula import CopulaTemplateClassifier, LowPassResampler
-from skcopula._compat import final_estimator
+from skcopula._pipelines import final_estimator
 from skcopula.metrics import (
     known_rejection_rate,
     open_set_accuracy,

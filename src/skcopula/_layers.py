@@ -26,14 +26,18 @@ LAYERS = (
             "_version",
             "_layers",
             "_compat",
+            "_pipelines",
+            "_messages",
             "exceptions",
             "_persistence",
             "_atomic",
             "_memory",
         ),
-        "the version and this layer table; every scikit-learn private import, "
-        "`final_estimator` (unwraps pipelines and searches), `MotionInputMixin` "
-        "(the 3-D input tags); the warnings; version-stamped pickles; atomic "
+        "the version and this layer table; every scikit-learn private import and "
+        "`MotionInputMixin` (the 3-D input tags); `final_estimator` and "
+        "`through_steps` (`_pipelines`: the estimator inside fitted pipelines and "
+        "searches); `shown` (`_messages`: values as messages print them); the "
+        "warnings; version-stamped pickles; atomic "
         "writes (a unique temporary file, then a rename); the memory available, "
         "and a clear refusal of what cannot fit",
     ),

@@ -10,7 +10,7 @@ rejection thresholds, where the final estimator has its own. They serve
 
 import numpy as np
 
-from ._compat import final_estimator, through_steps
+from ._pipelines import final_estimator, through_steps
 
 __all__ = ["rejection_matrix", "score_matrix"]
 

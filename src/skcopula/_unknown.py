@@ -14,7 +14,7 @@ from numbers import Integral, Real
 
 import numpy as np
 
-from ._compat import shown
+from ._messages import shown
 
 __all__ = [
     "labels_dtype",

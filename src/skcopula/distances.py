@@ -34,7 +34,7 @@ import math
 
 import numpy as np
 
-from ._compat import shown
+from ._messages import shown
 from ._sequences import motion_slices
 
 __all__ = [

@@ -25,8 +25,8 @@ from ._compat import (
     _fit_context,
     _raise_for_params,
     _routing_enabled,
-    fit_kwargs,
 )
+from ._pipelines import fit_kwargs
 from .nearest import TemplateClassifierMixin, template_leave_one_out_distances
 
 __all__ = ["DistanceFusion"]

@@ -21,15 +21,10 @@ from sklearn.base import BaseEstimator, ClassifierMixin, TransformerMixin
 from sklearn.utils.extmath import softmax
 from sklearn.utils.validation import check_is_fitted, validate_data
 
-from ._compat import (
-    Interval,
-    StrOptions,
-    _fit_context,
-    final_estimator,
-    through_steps,
-)
+from ._compat import Interval, StrOptions, _fit_context
 from ._labels import encode_sequence_labels
 from ._persistence import VersionedPickleMixin
+from ._pipelines import final_estimator, through_steps
 from ._unknown import nearest_labels
 from .distances import EIGEN_FLOOR, METRICS, _check_t, _weights
 from .exceptions import DegenerateModelWarning

@@ -36,13 +36,11 @@ from ._compat import (
     _raise_for_params,
     _routing_enabled,
     _safe_indexing,
-    final_estimator,
-    fit_kwargs,
-    through_steps,
 )
 from ._covariance import class_locations
 from ._labels import check_sequence_labels
 from ._persistence import VersionedPickleMixin
+from ._pipelines import final_estimator, fit_kwargs, through_steps
 from ._scores import rejection_matrix, score_matrix
 from ._unknown import open_set_correct, resolve_unknown_label, with_unknown
 

@@ -31,7 +31,7 @@ import numpy as np
 from sklearn.pipeline import Pipeline
 from sklearn.utils.validation import check_is_fitted
 
-from ._compat import final_estimator
+from ._pipelines import final_estimator
 from ._unknown import nearest_labels
 from .classification import CopulaTemplateClassifier
 from .dependence import spearman_from_ranks, spearman_matrix

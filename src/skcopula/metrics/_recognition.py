@@ -18,7 +18,8 @@ import numpy as np
 from sklearn.metrics import roc_auc_score
 from sklearn.utils.validation import check_consistent_length
 
-from .._compat import _BaseScorer, final_estimator, through_steps
+from .._compat import _BaseScorer
+from .._pipelines import final_estimator, through_steps
 from .._scores import score_matrix
 from .._unknown import open_set_correct
 
