@@ -1,4 +1,10 @@
-"""Distances between dependence matrices, their means, and the metric table.
+"""The metrics of dependence matrices: under each, a distance and its mean.
+
+A metric is the pair a template estimator needs: the distance that compares
+a motion's matrices with a template, and the mean that makes the template
+(the weighted mean of eq. 9 for the t-norm, the Frechet mean, the matrix
+nearest to the class's under the distance, for the SPD geometries). The two
+halves are one geometry and live together; :data:`METRICS` is their table.
 
 Eq. 10 of the paper: the t-norm distance ``D_t = (sum_ij |u_ij - p_ij|^t)^(1/t)``
 over every entry of the two matrices, ``t >= 1``; ``t = inf`` is the maximum
