@@ -26,24 +26,28 @@ LAYERS = (
             "_version",
             "_layers",
             "_compat",
+            "_pipelines",
+            "_messages",
             "exceptions",
             "_persistence",
             "_atomic",
             "_memory",
         ),
-        "the version and this layer table; every scikit-learn private import, "
-        "`final_estimator` (unwraps pipelines and searches), `MotionInputMixin` "
-        "(the 3-D input tags); the warnings; version-stamped pickles; atomic "
+        "the version and this layer table; every scikit-learn private import and "
+        "`MotionInputMixin` (the 3-D input tags); `final_estimator` and "
+        "`through_steps` (`_pipelines`: the estimator inside fitted pipelines and "
+        "searches); `shown` (`_messages`: values as messages print them); the "
+        "warnings; version-stamped pickles; atomic "
         "writes (a unique temporary file, then a rename); the memory available, "
         "and a clear refusal of what cannot fit",
     ),
     Layer(
         1,
         "data contract",
-        ("_sequences", "convert", "_scores", "_unknown"),
-        "the one validator of motions and labels (`check_motions`, "
-        "`validate_motions`, `check_sequence_labels` / `encode_sequence_labels`, "
-        "the one label check of every estimator); conversions to and from other "
+        ("_sequences", "_labels", "convert", "_scores", "_unknown"),
+        "the one validator of motions (`check_motions`, `validate_motions`); the "
+        "one label check of every estimator (`_labels`: `check_sequence_labels` / "
+        "`encode_sequence_labels`); conversions to and from other "
         "conventions; the scores of a fitted classifier to every class "
         "(`score_matrix`, `rejection_matrix`), shared by the rejection and the "
         "metrics; the unknown label of open-set predictions (`_unknown`: "
