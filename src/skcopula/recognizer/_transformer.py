@@ -10,7 +10,7 @@ from .._sequences import channel_names, check_motions, mark_time_major, motion_s
 from ..features import DependenceFeatures
 from ..preprocessing import LowPassResampler
 from ._serial import _serial_points, serial_lags
-from ._views import LAGS, VIEW_TABLE, VIEWS, ViewBatch
+from ._views import IMAGE_MAX_CHANNELS, LAGS, VIEW_TABLE, VIEWS, ViewBatch
 
 #: Motions per batch when features are computed (bounds the memory).
 _BATCH = 256
@@ -52,6 +52,10 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
     ``view_slices_`` give each view's columns, ``scale_`` divides the
     quantile columns by their channel's spread in training (dependence
     columns are rank correlations in [-1, 1] and stay as they are).
+    ``copula_image_`` says whether the ``"dependence"`` view holds the
+    copula image (motions of at most ``IMAGE_MAX_CHANNELS`` channels); a
+    model fitted before the image existed has no such attribute and keeps
+    its features without it.
     """
 
     def __init__(self, views=VIEWS, n_points=64, cutoff=None):
@@ -136,6 +140,7 @@ class _CopulaViews(TransformerMixin, BaseEstimator):
         self.dependence_ = DependenceFeatures(time_channel=True, velocity=True)
         self.dependence_.fit(first)
         self.lagged_ = DependenceFeatures(lags=LAGS).fit(first)
+        self.copula_image_ = m <= IMAGE_MAX_CHANNELS
         self._layout(m)
         # the feature table, and about 100 bytes of name a feature: refuse early
         check_fits_in_memory(

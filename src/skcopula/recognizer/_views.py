@@ -7,7 +7,7 @@ needs of it: ``features(batch)``, the ``(n_motions, width)`` columns of a
 m)``, their count for ``m`` channels (known before any feature is computed,
 to refuse a table that cannot fit in memory). ``views`` is the fitted
 transformer (its ``n_points``, ``serial_points_``, ``serial_lags_``,
-``dependence_`` and ``lagged_``). A fourth, optional, ``groups(views, m)``
+``dependence_``, ``lagged_`` and ``copula_image_``). A fourth, optional, ``groups(views, m)``
 gives the columns that are divided by their spread in training, one row of
 column indices (within the view) per group: every quantile of a channel
 shares its channel's spread; a view without groups (rank correlations,
@@ -53,7 +53,8 @@ class View(NamedTuple):
 
     An entry of :data:`VIEW_TABLE`. ``views`` below is the fitted views
     transformer: its ``n_points``, ``n_features_in_`` and fitted
-    ``serial_points_``, ``serial_lags_``, ``dependence_`` and ``lagged_``.
+    ``serial_points_``, ``serial_lags_``, ``dependence_``, ``lagged_`` and
+    ``copula_image_``.
 
     Attributes
     ----------
@@ -159,9 +160,14 @@ def _dependence(batch):
     gram = _ranks(batch)[1]
     iu = np.triu_indices(gram.shape[1], k=1)
     rho = gram[:, iu[0], iu[1]]
-    if batch.views.n_features_in_ > IMAGE_MAX_CHANNELS:
+    if not _has_image(batch.views):
         return rho
     return np.concatenate([rho, copula_image(batch.velocity)], axis=1)
+
+
+def _has_image(views):
+    """Whether the fitted views hold the copula image (False if fitted before it)."""
+    return getattr(views, "copula_image_", False)
 
 
 def copula_image(V, levels=IMAGE_LEVELS):
@@ -207,14 +213,14 @@ def copula_image(V, levels=IMAGE_LEVELS):
     return counts[:, a, b].reshape(n, -1) / T
 
 
-def _image_width(m):
+def _image_width(views, m):
     k = 2 * m
-    return 0 if m > IMAGE_MAX_CHANNELS else k * (k - 1) // 2 * len(IMAGE_LEVELS) ** 2
+    return k * (k - 1) // 2 * len(IMAGE_LEVELS) ** 2 if _has_image(views) else 0
 
 
 def _dependence_names(views, channels):
     names = list(views.dependence_.get_feature_names_out(channels))
-    if len(channels) > IMAGE_MAX_CHANNELS:
+    if not _has_image(views):
         return names
     series = _velocity_names(channels)
     levels = [f"{u:g}" for u in IMAGE_LEVELS]
@@ -300,7 +306,9 @@ VIEW_TABLE = {
     "dependence": View(
         features=_dependence,
         names=_dependence_names,
-        width=lambda views, m: views.dependence_.n_features_out_ + _image_width(m),
+        width=lambda views, m: (
+            views.dependence_.n_features_out_ + _image_width(views, m)
+        ),
     ),
     "lagged": View(
         features=lambda batch: batch.views.lagged_.transform(batch.positions),
