@@ -46,6 +46,7 @@ from ._compat import final_estimator
 from ._sequences import check_sequence_labels, motion_lengths, validate_motions
 from ._unknown import resolve_unknown_label
 from .metrics import events_to_frames
+from .metrics._events import _iou
 from .recognizer import CopulaRecognizer
 from .rejection import OpenSetClassifier
 
@@ -53,6 +54,10 @@ __all__ = ["EVENT_COLUMNS", "MotionSpotter", "idle_windows"]
 
 #: Columns of an events table, in order.
 EVENT_COLUMNS = ("start", "end", "label", "score")
+
+#: Candidates agree when they would match the same motion (the IoU of the
+#: event scores' default).
+_AGREE_IOU = 0.5
 
 
 def idle_windows(
@@ -283,6 +288,7 @@ class MotionSpotter(BaseEstimator):
         delay=None,
         activity_rate=0.05,
         activity_segments=6,
+        agreement=0.5,
     ):
         self.classifier = classifier
         self.scales = scales
@@ -292,6 +298,7 @@ class MotionSpotter(BaseEstimator):
         self.delay = delay
         self.activity_rate = activity_rate
         self.activity_segments = activity_segments
+        self.agreement = agreement
 
     # ------------------------------------------------------------------
     # fit
@@ -310,6 +317,7 @@ class MotionSpotter(BaseEstimator):
             ("stride", lambda v: 0 < v <= 1, "a fraction in (0, 1]"),
             ("duration_tolerance", lambda v: v >= 0, "a number >= 0"),
             ("max_overlap", lambda v: 0 <= v < 1, "a fraction in [0, 1)"),
+            ("agreement", lambda v: v >= 0, "a number >= 0"),
         ):
             v = getattr(self, name)
             if not (_finite_number(v) and inside(v)):
@@ -595,6 +603,26 @@ class MotionSpotter(BaseEstimator):
         inter = min(a[1], b[1]) - max(a[0], b[0])
         return inter > self.max_overlap * min(a[1] - a[0], b[1] - b[0])
 
+    def _arrive(self, c):
+        """Candidate ``c`` joins the pool; it and its agreeing candidates add up."""
+        self._pool.append(c)
+        support = c[3]
+        if self.agreement:
+            # The other candidates of its label that would match the same
+            # motion (intersection over union >= 1/2, any scale).
+            same = self._seen.setdefault(c[2], [])
+            if same:
+                s, e = np.array([(a[0], a[1]) for a in same]).T
+                agree = np.flatnonzero(
+                    _iou(s, e, np.array([c[0]]), np.array([c[1]]))[:, 0] >= _AGREE_IOU
+                )
+                for j in agree.tolist():
+                    other = same[j]
+                    support += self.agreement * other[3]
+                    self._support[other[:2]] += self.agreement * c[3]
+            same.append(c)
+        self._support[c[:2]] = support
+
     def _decide(self, now, final=False):
         """Commit the candidates taken whose end is ``delay_`` frames before ``now``."""
         # A candidate in conflict with an event is dropped for good (before
@@ -605,7 +633,7 @@ class MotionSpotter(BaseEstimator):
                 for c in self._pool
                 if not any(self._conflict(c, k) for k in self._recent)
             ),
-            key=lambda c: -c[3],
+            key=lambda c: -self._support[c[:2]],
         )
         taken = []
         for c in pool:
@@ -624,6 +652,17 @@ class MotionSpotter(BaseEstimator):
             for c in pool
             if c not in committed and not any(self._conflict(c, k) for k in committed)
         ]
+        # A new candidate ends after now: the candidates it can agree with
+        # (intersection over union >= 1/2) end after now - 2 * longest; the
+        # supports are kept for those and for the pool.
+        horizon = now - 2 * int(self.scales_[-1])
+        self._seen = {
+            lab: [c for c in same if c[1] > horizon] for lab, same in self._seen.items()
+        }
+        keep = {c[:2] for c in self._pool}
+        self._support = {
+            k: v for k, v in self._support.items() if k[1] > horizon or k in keep
+        }
         return [(*c, now) for c in committed]
 
     def reset(self):
@@ -638,6 +677,8 @@ class MotionSpotter(BaseEstimator):
         self._offset = 0  # stream index of the buffer's first frame
         self._pool = []
         self._recent = []
+        self._seen = {}  # label -> recent candidates (agreement)
+        self._support = {}  # (start, end) -> score with the agreeing candidates
         self.n_seen_ = 0
         return self
 
@@ -682,11 +723,12 @@ class MotionSpotter(BaseEstimator):
             i = 0
             for now in times:
                 while i < len(cands) and cands[i][1] <= now:
-                    self._pool.append(cands[i])
+                    self._arrive(cands[i])
                     i += 1
                 if any(c[1] + self.delay_ <= now for c in self._pool):
                     rows.extend(self._decide(now))
-            self._pool.extend(cands[i:])
+            for c in cands[i:]:
+                self._arrive(c)
         keep = int(self.scales_[-1])
         self._buffer = buffer[-keep:]
         self._offset = self.n_seen_ - len(self._buffer)
@@ -731,14 +773,30 @@ class MotionSpotter(BaseEstimator):
                 f"recording has {len(values)} frames, fewer than the shortest "
                 f"training motion ({self.min_length_} frames)."
             )
-        state = (self._buffer, self._offset, self._pool, self._recent, self.n_seen_)
+        state = (
+            self._buffer,
+            self._offset,
+            self._pool,
+            self._recent,
+            self._seen,
+            self._support,
+            self.n_seen_,
+        )
         try:
             self.reset()
             found = self.update(values)
             rest = self._decide(self.n_seen_, final=True)
             events = pd.concat([found, self._table(rest)], ignore_index=True)
         finally:
-            self._buffer, self._offset, self._pool, self._recent, self.n_seen_ = state
+            (
+                self._buffer,
+                self._offset,
+                self._pool,
+                self._recent,
+                self._seen,
+                self._support,
+                self.n_seen_,
+            ) = state
         return events.sort_values("start", kind="stable").reset_index(drop=True)
 
     def predict_frames(self, recording):
