@@ -297,7 +297,9 @@ def speed(args):
         StratifiedKFold(4, shuffle=True, random_state=0).split(np.zeros(len(y)), y)
     )[1]
     rest = np.setdiff1d(np.arange(len(y)), part)
-    spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.02), stride=args.stride)
+    spotter = MotionSpotter(
+        CopulaRecognizer(reject_rate=0.02), stride=args.stride, **args.spotter
+    )
     spotter.fit([X[i] for i in part], y[part])
     stream = make_stream([X[i] for i in rest], y[rest], random_state=0)
     _, wall, cpu = _harness.timed(lambda: spotter.find_events(stream.data))

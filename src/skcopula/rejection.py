@@ -603,21 +603,36 @@ class OpenSetClassifier(
         """
         return self._unknown_nearest(X)[0]
 
+    def _unknown_matrix(self, X):
+        """The unknown score of every motion for every class, and its nearest class.
+
+        ``(n_motions, n_classes)``: :meth:`unknown_score` as if each class
+        were the motion's nearest (the spotter's margin to its idle class),
+        from one scoring of ``X``.
+        """
+        check_is_fitted(self)
+        S, U = self._scores(X)
+        nearest = S.argmin(axis=1)
+        unit = self._unknown_units
+        offset = (
+            self.score_offset_
+            if self._unknown_offsets is None
+            else self._unknown_offsets
+        )
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = (U - offset) / unit
+        # A unit of zero (a threshold at the zero point): rejected if above it.
+        flat = ~(unit > 0)
+        above = offset < U
+        return np.where(flat, np.where(above, np.inf, 0.0), ratio), nearest
+
     def _unknown_nearest(self, X):
         """:meth:`unknown_score` and the index of every motion's nearest class.
 
         One scoring of ``X`` for both (the spotter needs the two together).
         """
-        least, nearest = self._nearest(X)
-        unit = self._unknown_units[nearest]
-        offsets = self._unknown_offsets
-        offset = self.score_offset_ if offsets is None else offsets[nearest]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ratio = (least - offset) / unit
-        # A unit of zero (a threshold at the zero point): rejected if above it.
-        flat = ~(unit > 0)
-        above = least > offset
-        return np.where(flat, np.where(above, np.inf, 0.0), ratio), nearest
+        ratio, nearest = self._unknown_matrix(X)
+        return ratio[np.arange(len(nearest)), nearest], nearest
 
     @available_if(_estimator_has("decision_function"))
     def decision_function(self, X):

@@ -289,6 +289,7 @@ class MotionSpotter(BaseEstimator):
         activity_rate=0.05,
         activity_segments=6,
         agreement=0.5,
+        idle_margin=True,
     ):
         self.classifier = classifier
         self.scales = scales
@@ -299,6 +300,7 @@ class MotionSpotter(BaseEstimator):
         self.activity_rate = activity_rate
         self.activity_segments = activity_segments
         self.agreement = agreement
+        self.idle_margin = idle_margin
 
     # ------------------------------------------------------------------
     # fit
@@ -331,6 +333,10 @@ class MotionSpotter(BaseEstimator):
         if r is not None and not (_finite_number(r) and 0 <= r < 1):
             raise ValueError(
                 f"activity_rate must be None or a fraction in [0, 1); got {r!r}."
+            )
+        if not isinstance(self.idle_margin, (bool, np.bool_)):
+            raise ValueError(
+                f"idle_margin must be True or False; got {self.idle_margin!r}."
             )
         k = self.activity_segments
         if not isinstance(k, Integral) or isinstance(k, bool) or k < 1:
@@ -395,6 +401,15 @@ class MotionSpotter(BaseEstimator):
                 "OpenSetClassifier for rejection)."
             )
         self._classifier_classes = np.asarray(self.classifier_.classes_)
+        self._idle_index = None
+        if (
+            self.idle_margin
+            and self.idle_label_ is not None
+            and self._open_set is not None
+        ):
+            self._idle_index = int(
+                np.flatnonzero(self._classifier_classes == self.idle_label_)[0]
+            )
         self.unknown_label_ = getattr(
             self.classifier_, "unknown_label_", resolve_unknown_label("auto", classes)
         )
@@ -549,9 +564,13 @@ class MotionSpotter(BaseEstimator):
                 "ignore", message="X does not have valid feature names"
             )
             if self._open_set is not None:
-                unknown, nearest = self._open_set._unknown_nearest(W)
-                accepted = unknown <= 1.0
-                return nearest, 1.0 - unknown, accepted
+                ratio, nearest = self._open_set._unknown_matrix(W)
+                unknown = ratio[np.arange(len(W)), nearest]
+                score = 1.0 - unknown
+                if self._idle_index is not None:
+                    # Margin to the idle class too, in the same unit.
+                    score = np.minimum(score, ratio[:, self._idle_index] - unknown)
+                return nearest, score, unknown <= 1.0
             proba = np.asarray(self.classifier_.predict_proba(W))
         nearest = proba.argmax(axis=1)
         return nearest, proba[np.arange(len(proba)), nearest], np.ones(len(W), bool)
