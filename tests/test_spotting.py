@@ -226,6 +226,104 @@ def test_spotter_needs_rejection_or_probabilities(data):
         MotionSpotter(FirstClass()).fit(X, y)
 
 
+class _TableClassifier(ClassifierMixin, BaseEstimator):
+    """Labels a window by its first frame's channel 0 (the frame index).
+
+    ``table`` maps a start frame to ``(label, probability)``; any other
+    window is ``default``.
+    """
+
+    def __init__(self, table=None, default=("idle", 0.9)):
+        self.table = table
+        self.default = default
+
+    def fit(self, X, y):
+        self.classes_ = np.unique(y)
+        return self
+
+    def predict_proba(self, X):
+        W = np.asarray(X)
+        proba = []
+        for start in W[:, 0, 0].round().astype(int).tolist():
+            label, p = self.table.get(start, self.default)
+            row = np.full(len(self.classes_), (1 - p) / (len(self.classes_) - 1))
+            row[self.classes_.tolist().index(label)] = p
+            proba.append(row)
+        return np.array(proba)
+
+
+@pytest.mark.parametrize("agreement, expected", [(0.0, "b"), (0.1, "b"), (0.5, "a")])
+def test_spotter_agreement_adds_the_matching_candidates(agreement, expected):
+    """With agreement, candidates of one label that match the same motion add up.
+
+    Windows of 10 frames every 2: the window at frame 8 is ``b`` (0.9) and
+    its neighbours at 4 and 6 are ``a`` (0.7, 0.75; everything else idle).
+    Windows 4 and 6 have intersection over union 8/12 >= 1/2, window 4 and
+    8 only 6/14. By the definition the support of window 6 is 0.75 +
+    agreement * 0.7, of window 4 0.7 + agreement * 0.75, of window 8 0.9
+    (no ``b`` neighbour): window 8 wins below agreement 0.15/0.7 = 0.214
+    and window 6 above; the event keeps its own window's score.
+    """
+    X = [np.zeros((10, 2)) for _ in range(4)]
+    y = np.array(["a", "a", "b", "b"])
+    idle = [np.zeros((10, 2)), np.ones((10, 2))]
+    table = {4: ("a", 0.7), 6: ("a", 0.75), 8: ("b", 0.9)}
+    spotter = MotionSpotter(
+        _TableClassifier(table), activity_rate=None, agreement=agreement
+    ).fit(X, y, idle=idle)
+    assert spotter.scales_.tolist() == [10] and spotter.hops_.tolist() == [2]
+    recording = np.column_stack([np.arange(40.0), np.zeros(40)])
+    found = spotter.find_events(recording)
+    start, score = {"a": (6, 0.75), "b": (8, 0.9)}[expected]
+    assert found[["start", "end", "label"]].values.tolist() == [
+        [start, start + 10, expected]
+    ]
+    assert found["score"].tolist() == pytest.approx([score])
+
+
+def test_spotter_idle_margin_is_the_smaller_margin(data):
+    """With rejection and an idle class an event's score is its smaller margin.
+
+    The margins of an event's window, from OpenSetClassifier's documented
+    unknown score ``(s - o) / (th - o)`` (location rule: ``1 + (s - th) /
+    d``) computed here for every class from the class scores ``s`` (the
+    distances to the templates): to rejection ``1 - u_c`` and to the idle class
+    ``u_idle - u_c``, ``c`` the nearest class; without ``idle_margin`` the
+    first alone.
+    """
+    from skcopula import CopulaTemplateClassifier, OpenSetClassifier
+
+    X, y, stream, _ = data
+    train_stream = make_stream(X, y, random_state=1)
+    idle = idle_windows(
+        train_stream.data, train_stream.events, [50, 60, 70], 30, random_state=0
+    )
+    open_set = OpenSetClassifier(CopulaTemplateClassifier(), reject_rate=0.1)
+    for idle_margin in (True, False):
+        spotter = MotionSpotter(open_set, idle_margin=idle_margin)
+        spotter.fit(X, y, idle=idle)
+        found = spotter.find_events(stream.data)
+        assert len(found) >= 3
+        model = spotter.classifier_
+        W = [
+            stream.data[s:e] for s, e in zip(found["start"], found["end"], strict=True)
+        ]
+        S = model.estimator_.transform(W)  # distances to the class templates
+        if model.threshold_rule_ == "location":
+            u = 1 + (S - model.thresholds_) / model.class_scales_
+        else:
+            o = model.score_offset_
+            u = (S - o) / (model.thresholds_ - o)
+        c = S.argmin(axis=1)
+        assert model.classes_[c].tolist() == found["label"].tolist()
+        own = u[np.arange(len(c)), c]
+        idle_column = model.classes_.tolist().index(spotter.idle_label_)
+        expected = 1 - own
+        if idle_margin:
+            expected = np.minimum(expected, u[:, idle_column] - own)
+        np.testing.assert_allclose(found["score"], expected, rtol=1e-9, atol=1e-12)
+
+
 @pytest.mark.parametrize(
     "params, match",
     [
@@ -239,6 +337,9 @@ def test_spotter_needs_rejection_or_probabilities(data):
         ({"activity_rate": "low"}, "activity_rate must be"),
         ({"activity_segments": 0}, "activity_segments must be"),
         ({"activity_segments": 2.5}, "activity_segments must be"),
+        ({"agreement": -0.5}, "agreement must be"),
+        ({"agreement": float("nan")}, "agreement must be"),
+        ({"idle_margin": "yes"}, "idle_margin must be"),
     ],
 )
 def test_spotter_rejects_bad_parameters(data, params, match):
