@@ -65,7 +65,7 @@ spotter is not tuned to the generator's exact form of rest.
 glove sensors and 7 of the 8 quaternion components; the three parts in four
 that did not train) and prints its real-time factor at 100 Hz, in process
 CPU seconds and wall-clock seconds. ``--stride`` sets the spotter's stride
-in both (default 0.2, the spotter's).
+in both (default 0.2, the spotter's), ``--spotter`` its other parameters.
 """
 
 import argparse

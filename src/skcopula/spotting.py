@@ -13,12 +13,18 @@ method is a multi-scale window search:
    its length suits that class (the duration prior: within
    ``duration_tolerance`` of the shortest and longest training motions of
    the class), and it moves as much as that class's motions do (the
-   activity gate, ``activity_rate``: idle time is little motion). Its score is the margin to rejection, ``1 -
-   unknown_score``, or the largest class probability when the classifier
-   cannot reject.
-2. *Non-maximum suppression.* Candidates are taken best score first; a
-   candidate that overlaps one already taken by more than ``max_overlap``
-   of the shorter of the two is dropped (whatever its label).
+   activity gate, ``activity_rate``: idle time is little motion). Its score
+   is the margin to rejection, ``1 - unknown_score``, and with an idle class
+   at most its margin to the idle class (``idle_margin``: the idle class's
+   unknown score minus its own), or the largest class probability when the
+   classifier cannot reject.
+2. *Non-maximum suppression.* Candidates are taken best first; a candidate
+   that overlaps one already taken by more than ``max_overlap`` of the
+   shorter of the two is dropped (whatever its label). "Best" is the score
+   plus ``agreement`` times the scores of the other candidates of the same
+   label that would match the same motion (intersection over union at
+   least 1/2, any scale): a label that holds over neighbouring windows
+   beats one window of another label a hop away.
 3. *Commitment.* A candidate taken in step 2 becomes an event ``delay``
    frames after its end (the median training length by default): later
    windows can no longer replace it. This makes the spotter causal, so
@@ -192,6 +198,19 @@ class MotionSpotter(BaseEstimator):
     activity_segments : int, default=6
         Parts of a window for the activity gate (at most the shortest
         training motion over five, so that every part has five frames).
+    agreement : float, default=0.5
+        Weight, >= 0, of the agreeing candidates in the suppression: a
+        candidate is ranked by its score plus ``agreement`` times the sum of
+        the scores of the other candidates with its label whose intersection
+        over union with it is at least 1/2 (of any scale; those that have
+        ended by the decision, so :meth:`update` stays causal). 0 ranks by
+        the score alone. The events keep their own window's score.
+    idle_margin : bool, default=True
+        With a classifier that rejects and examples of "nothing" in
+        :meth:`fit`, a window's score is the smaller of its margin to
+        rejection and its margin to the idle class (the idle class's
+        unknown score minus that of the window's class, in the same unit):
+        a window nearly as close to idle as to its class scores low.
 
     Attributes
     ----------
