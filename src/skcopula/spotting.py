@@ -703,6 +703,17 @@ class MotionSpotter(BaseEstimator):
         }
         return [(*c, now) for c in committed]
 
+    #: What :meth:`reset` sets and :meth:`update` moves on.
+    _ONLINE_STATE = (
+        "_buffer",
+        "_offset",
+        "_pool",
+        "_recent",
+        "_seen",
+        "_support",
+        "n_seen_",
+    )
+
     def reset(self):
         """Start a new stream: forget the frames and candidates of :meth:`update`.
 
@@ -811,30 +822,15 @@ class MotionSpotter(BaseEstimator):
                 f"recording has {len(values)} frames, fewer than the shortest "
                 f"training motion ({self.min_length_} frames)."
             )
-        state = (
-            self._buffer,
-            self._offset,
-            self._pool,
-            self._recent,
-            self._seen,
-            self._support,
-            self.n_seen_,
-        )
+        state = {name: getattr(self, name) for name in self._ONLINE_STATE}
         try:
             self.reset()
             found = self.update(values)
             rest = self._decide(self.n_seen_, final=True)
             events = pd.concat([found, self._table(rest)], ignore_index=True)
         finally:
-            (
-                self._buffer,
-                self._offset,
-                self._pool,
-                self._recent,
-                self._seen,
-                self._support,
-                self.n_seen_,
-            ) = state
+            for name, value in state.items():
+                setattr(self, name, value)
         return events.sort_values("start", kind="stable").reset_index(drop=True)
 
     def predict_frames(self, recording):
