@@ -465,13 +465,52 @@ def test_readme_commands_name_existing_extras():
         assert set(group.split(",")) <= set(extras), group
 
 
+CHANGELOG = DOCS.parent / "CHANGELOG.md"
+
+
+def _releases():
+    """The CHANGELOG's dated versions, newest first: [(version, date), ...]."""
+    text = CHANGELOG.read_text(encoding="utf-8")
+    return re.findall(r"^## \[(\d[^\]]*)\] - (\d{4}-\d\d-\d\d)$", text, flags=re.M)
+
+
+def _unreleased_entries():
+    """The entries (list items) of the CHANGELOG's [Unreleased] section."""
+    text = CHANGELOG.read_text(encoding="utf-8")
+    body = re.split(r"^## \[Unreleased\]$", text, flags=re.M)[1]
+    body = re.split(r"^## \[", body, flags=re.M)[0]
+    return re.findall(r"^- ", body, flags=re.M)
+
+
+def test_version_is_a_development_version_while_changes_are_unreleased():
+    """__version__ is the newest release while [Unreleased] is empty, and a
+    development version of a later one (PEP 440 X.Y.Z.devN) once it lists a
+    change: code after a release never carries the release's version."""
+    from packaging.version import Version
+
+    newest = Version(_releases()[0][0])
+    version = Version(skcopula.__version__)
+    assert str(version) == skcopula.__version__  # normalised PEP 440
+    if _unreleased_entries():
+        assert version.is_devrelease, skcopula.__version__
+        assert version.release > newest.release, (skcopula.__version__, newest)
+    else:
+        assert version == newest
+
+
 def test_citation_matches_package():
-    """CITATION.cff states the package's version and license, and LICENSE exists."""
+    """CITATION.cff names the newest release (its version and date), the one
+    the package is or develops after, its license, and LICENSE exists."""
+    from packaging.version import Version
+
     root = DOCS.parent
     citation = (root / "CITATION.cff").read_text(encoding="utf-8")
     assert re.search(r"^cff-version: 1\.2\.0$", citation, flags=re.M)
     version = re.search(r"^version: (.+)$", citation, flags=re.M).group(1)
-    assert version.strip("'\"") == skcopula.__version__
+    released = re.search(r"^date-released: (.+)$", citation, flags=re.M).group(1)
+    cited = version.strip("'\"")
+    assert (cited, released.strip("'\"")) == _releases()[0]
+    assert Version(Version(skcopula.__version__).base_version) >= Version(cited)
     license_id = re.search(r"^license: (.+)$", citation, flags=re.M).group(1)
     pyproject = (root / "pyproject.toml").read_text(encoding="utf-8")
     assert f'license = "{license_id}"' in pyproject

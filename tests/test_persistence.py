@@ -6,7 +6,7 @@ import warnings
 
 import numpy as np
 import pytest
-from _saved_motions import saved_motions
+from _saved_motions import load_saved_by_0_2_0, saved_motions
 from numpy.testing import assert_array_equal
 
 import skcopula._version
@@ -120,6 +120,24 @@ def test_load_model_warns_on_other_version(tmp_path, data, monkeypatch):
         load_model(path)
 
 
+@pytest.mark.parametrize(
+    "saved_by, loaded_by", [("0.3.0.dev0", "0.3.0"), ("0.3.0", "0.3.0.dev0")]
+)
+def test_load_model_tells_a_development_version_from_its_release(
+    tmp_path, data, monkeypatch, saved_by, loaded_by
+):
+    """A file of a development version loaded by its release warns, and a
+    file of the release loaded by the development version too."""
+    X, y = data
+    monkeypatch.setattr(skcopula._version, "__version__", saved_by)
+    path = save_model(make_method("EC").fit(X, y), tmp_path / "m.skops")
+    monkeypatch.setattr(skcopula._version, "__version__", loaded_by)
+    with pytest.warns(InconsistentVersionWarning) as record:
+        load_model(path)
+    versions = {(w.message.original_version, w.message.current_version) for w in record}
+    assert versions == {(saved_by, loaded_by)}
+
+
 def test_save_model_rejects_non_plain_options(tmp_path, data):
     """Reading options must be plain values (they are stored as data, not code)."""
     X, y = data
@@ -206,7 +224,8 @@ def test_save_model_refuses_what_load_model_refuses(tmp_path, data):
 def test_load_model_reads_a_fusion_saved_by_0_2_0():
     """A DistanceFusion that 0.2.0's save_model wrote (its type named
     skcopula.nearest.DistanceFusion, where the class then lived) loads with
-    load_model and gives the distances it gave then. (The file's members are
+    load_model (every skcopula estimator in it warning that 0.2.0 saved it)
+    and gives the distances it gave then. (The file's members are
     those 0.2.0 wrote; only its zip is deflated, to keep the repository
     small.)"""
     from pathlib import Path
@@ -217,10 +236,13 @@ def test_load_model_reads_a_fusion_saved_by_0_2_0():
     path = data / "fusion-0.2.0.skops"
     expected = np.load(data / "fusion-0.2.0.npz")
     assert "skcopula.nearest.DistanceFusion" in skops_io.get_untrusted_types(file=path)
-    with warnings.catch_warnings():
-        if skcopula._version.__version__ != str(expected["version"]):
-            warnings.simplefilter("ignore", InconsistentVersionWarning)
-        model = load_model(path)
+    model, warned = load_saved_by_0_2_0(lambda: load_model(path))
+    assert warned == {
+        "DistanceFusion",
+        "CopulaMatrices",
+        "MarginalQuantiles",
+        "NearestTemplate",
+    }
     assert type(model) is DistanceFusion
     X, _ = saved_motions()
     # within rounding, as the pickle of 0.2.0 (test_persistence_version)
@@ -232,8 +254,9 @@ def test_load_model_reads_a_fusion_saved_by_0_2_0():
 def test_load_model_reads_a_recognizer_saved_by_0_2_0():
     """A CopulaRecognizer that 0.2.0's save_model wrote, when the recogniser
     was one module (skcopula.recognizer.CopulaRecognizer, _CopulaViews,
-    _PooledVote), loads with load_model and gives the decisions and labels
-    it gave then (the model of tests/data/recognizer-0.2.0.pkl; the file's
+    _PooledVote), loads with load_model (every skcopula estimator in it
+    warning that 0.2.0 saved it) and gives the decisions and labels it gave
+    then (the model of tests/data/recognizer-0.2.0.pkl; the file's
     members as 0.2.0 wrote them, its zip deflated)."""
     from pathlib import Path
 
@@ -245,10 +268,13 @@ def test_load_model_reads_a_recognizer_saved_by_0_2_0():
         "skcopula.recognizer._CopulaViews",
         "skcopula.recognizer._PooledVote",
     } <= set(skops_io.get_untrusted_types(file=path))
-    with warnings.catch_warnings():
-        if skcopula._version.__version__ != str(expected["version"]):
-            warnings.simplefilter("ignore", InconsistentVersionWarning)
-        model = load_model(path)
+    model, warned = load_saved_by_0_2_0(lambda: load_model(path))
+    assert warned == {
+        "CopulaRecognizer",
+        "LowPassResampler",
+        "DependenceFeatures",
+        "OpenSetClassifier",
+    }
     assert type(model) is skcopula.CopulaRecognizer
     X, _ = saved_motions()
     # Within rounding, as the pickle of 0.2.0: the linear part is now summed
@@ -262,17 +288,17 @@ def test_load_model_reads_a_recognizer_saved_by_0_2_0():
 def test_load_model_reads_a_one_block_template_pipeline_saved_by_0_2_0():
     """make_pipeline(CopulaMatrices(), NearestTemplate()) that 0.2.0's
     save_model wrote, when one block came out as (n, 1, d, d), loads with
-    load_model and gives the distances and labels it gave then (the model of
+    load_model (both estimators warning that 0.2.0 saved them) and gives the distances and labels it gave then (the model of
     tests/data/templates-0.2.0.pkl, made as test_persistence_version says;
     the file's members as 0.2.0 wrote them, its zip deflated)."""
     from pathlib import Path
 
     data = Path(__file__).parent / "data"
     expected = np.load(data / "templates-0.2.0.npz")
-    with warnings.catch_warnings():
-        if skcopula._version.__version__ != str(expected["version"]):
-            warnings.simplefilter("ignore", InconsistentVersionWarning)
-        model = load_model(data / "templates-0.2.0.skops")
+    model, warned = load_saved_by_0_2_0(
+        lambda: load_model(data / "templates-0.2.0.skops")
+    )
+    assert warned == {"CopulaMatrices", "NearestTemplate"}
     X, _ = saved_motions()
     np.testing.assert_array_equal(model.transform(X), expected["distances"])
     assert np.array_equal(model.predict(X).astype(str), expected["predict"])

@@ -5,7 +5,7 @@ import warnings
 
 import numpy as np
 import pytest
-from _saved_motions import saved_motions
+from _saved_motions import load_saved_by_0_2_0, saved_motions
 from sklearn.base import BaseEstimator, ClassifierMixin, clone
 
 import skcopula
@@ -156,7 +156,8 @@ def test_skops_file_of_another_version_warns(tmp_path, monkeypatch):
 def test_recognizer_pickled_before_the_package_split_loads_and_predicts_the_same():
     """A CopulaRecognizer pickled by 0.2.0, when the recogniser was one module
     (its views and vote at skcopula.recognizer._CopulaViews / _PooledVote),
-    loads and gives the decisions, unknown scores and labels it gave then."""
+    loads (every skcopula estimator in it warning that 0.2.0 saved it) and
+    gives the decisions, unknown scores and labels it gave then."""
     from pathlib import Path
 
     from skcopula.recognizer import CopulaRecognizer
@@ -168,10 +169,15 @@ def test_recognizer_pickled_before_the_package_split_loads_and_predicts_the_same
     # the old paths: the module skcopula.recognizer, no submodule
     assert b"_CopulaViews" in raw and b"_PooledVote" in raw
     assert b"_transformer" not in raw and b"_pool" not in raw
-    with warnings.catch_warnings():
-        if skcopula.__version__ != str(expected["version"]):
-            warnings.simplefilter("ignore", InconsistentVersionWarning)
-        model = pickle.loads(raw)
+    assert str(expected["version"]) == "0.2.0"
+    model, warned = load_saved_by_0_2_0(lambda: pickle.loads(raw))
+    # its estimators, the views' re-samplers and features, the open-set wrapper
+    assert warned == {
+        "CopulaRecognizer",
+        "LowPassResampler",
+        "DependenceFeatures",
+        "OpenSetClassifier",
+    }
     assert isinstance(model, CopulaRecognizer)
     # Within rounding, not bit for bit: the linear part is now summed row by
     # row (einsum) where 0.2.0 took a matrix product of one row.
@@ -188,7 +194,8 @@ def test_fusion_pickled_at_its_old_path_loads_and_gives_the_same_distances():
     """A DistanceFusion pickled by 0.2.0, when it was defined in skcopula.nearest
     (CopulaMatrices(pyramid=(1, 2)) then NearestTemplate with the pyramid's
     weights, MarginalQuantiles(n_quantiles=3) then NearestTemplate("minkowski"),
-    weights 1 and 0.5), loads unchanged from the bytes 0.2.0 wrote and gives
+    weights 1 and 0.5), loads unchanged from the bytes 0.2.0 wrote (every
+    skcopula estimator in it warning that 0.2.0 saved it) and gives
     the distances and labels it gave then."""
     from pathlib import Path
 
@@ -200,10 +207,14 @@ def test_fusion_pickled_at_its_old_path_loads_and_gives_the_same_distances():
     # the old path, not rewritten: the class now lives in skcopula.fusion
     assert b"skcopula.nearest" in raw and b"skcopula.fusion" not in raw
     assert DistanceFusion.__module__ == "skcopula.fusion"
-    with warnings.catch_warnings():
-        if skcopula.__version__ != str(expected["version"]):
-            warnings.simplefilter("ignore", InconsistentVersionWarning)
-        model = pickle.loads(raw)
+    assert str(expected["version"]) == "0.2.0"
+    model, warned = load_saved_by_0_2_0(lambda: pickle.loads(raw))
+    assert warned == {
+        "DistanceFusion",
+        "CopulaMatrices",
+        "MarginalQuantiles",
+        "NearestTemplate",
+    }
     assert type(model) is DistanceFusion
     X, y = saved_motions()
     # Within rounding, not bit for bit: the Spearman matrices of 0.2.0 differ
@@ -223,7 +234,7 @@ def test_fusion_pickled_at_its_old_path_loads_and_gives_the_same_distances():
 def test_one_block_template_pipeline_pickled_by_0_2_0_predicts_the_same():
     """make_pipeline(CopulaMatrices(), NearestTemplate()) pickled by 0.2.0,
     when one block came out as (n, 1, d, d) (it is (n, d, d) since), loads
-    and gives the distances, leave-one-out distances and labels it gave then.
+    (both estimators warning that 0.2.0 saved them) and gives the distances, leave-one-out distances and labels it gave then.
 
     tests/data/templates-0.2.0.{pkl,skops,npz} were written by the 0.2.0
     release code (e63c6d4, in a worktree first on PYTHONPATH): that pipeline
@@ -239,10 +250,11 @@ def test_one_block_template_pipeline_pickled_by_0_2_0_predicts_the_same():
     data = Path(__file__).parent / "data"
     expected = np.load(data / "templates-0.2.0.npz")
     X, y = saved_motions()
-    with warnings.catch_warnings():
-        if skcopula.__version__ != str(expected["version"]):
-            warnings.simplefilter("ignore", InconsistentVersionWarning)
-        model = pickle.loads((data / "templates-0.2.0.pkl").read_bytes())
+    assert str(expected["version"]) == "0.2.0"
+    model, warned = load_saved_by_0_2_0(
+        lambda: pickle.loads((data / "templates-0.2.0.pkl").read_bytes())
+    )
+    assert warned == {"CopulaMatrices", "NearestTemplate"}
     # fitted on the old form, given the new one
     assert model[-1].n_features_in_ == 1
     assert CopulaMatrices().fit(X).transform(X).shape == (15, 2, 2)

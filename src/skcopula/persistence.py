@@ -15,12 +15,26 @@ recordings are read the same way (``skcopula predict`` does this), and the
 skcopula version that wrote it (every estimator also carries its version
 and warns when another version loads it).
 
-The files (and pickles) 0.2.0 wrote load and predict as they did then: the
-classes that have moved since are still importable where 0.2.0 saved them
-(and trusted there), and a 0.2.0 pipeline of :class:`~skcopula.CopulaMatrices`
-with one block before a :class:`~skcopula.NearestTemplate` still predicts,
-though the matrices now come out as ``(n, d, d)`` instead of
-``(n, 1, d, d)`` (the template takes either form).
+The version in a file is ``skcopula.__version__``: a release (``0.2.0``)
+names the code of that release; the code between two releases is a
+development version of the next one (``0.3.0.dev0``, PEP 440), so a file
+written by unreleased code never carries the stamp of the release before
+it. Loading a file whose version differs from the running one, in either
+direction, warns :class:`~skcopula.exceptions.InconsistentVersionWarning`
+from every skcopula estimator it holds (fitted members and the unfitted
+estimators of their parameters alike), even when the model predicts as it
+did; a file of the running version loads silently. The stamp names
+a version, not a commit: two development checkouts of the same
+``X.Y.Z.devN`` are not told apart, so a file saved by a development
+version is for that checkout (re-fit, or keep the code that saved it).
+
+The files (and pickles) 0.2.0 wrote load and predict as they did then,
+with that warning: the classes that have moved since are still importable
+where 0.2.0 saved them (and trusted there), and a 0.2.0 pipeline of
+:class:`~skcopula.CopulaMatrices` with one block before a
+:class:`~skcopula.NearestTemplate` still predicts, though the matrices now
+come out as ``(n, d, d)`` instead of ``(n, 1, d, d)`` (the template takes
+either form).
 
 Alternative: ``joblib.dump(model, "model.joblib")`` and ``joblib.load``
 work for every estimator of the package and are faster for large models,
@@ -245,7 +259,9 @@ def load_model(path, *, return_options=False):
     InconsistentVersionWarning
         From every estimator of the file written by another skcopula
         version (the estimators carry their version, see
-        :class:`~skcopula.exceptions.InconsistentVersionWarning`).
+        :class:`~skcopula.exceptions.InconsistentVersionWarning`). A
+        development version (``X.Y.Z.devN``, the code between two releases)
+        is another version than the release before it and than its own.
 
     See Also
     --------
