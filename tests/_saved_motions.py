@@ -26,6 +26,26 @@ def saved_motions():
     return X, np.repeat(["a", "b", "c"], 5)
 
 
+#: The skcopula estimators in each model of tests/data (the classes that warn
+#: on load; the recogniser's private views and vote carry no version).
+ESTIMATORS_SAVED = {
+    # the recogniser, its views' re-samplers and features, its open-set wrapper
+    "recognizer": {
+        "CopulaRecognizer",
+        "LowPassResampler",
+        "DependenceFeatures",
+        "OpenSetClassifier",
+    },
+    "fusion": {
+        "DistanceFusion",
+        "CopulaMatrices",
+        "MarginalQuantiles",
+        "NearestTemplate",
+    },
+    "templates": {"CopulaMatrices", "NearestTemplate"},
+}
+
+
 def load_saved_by_0_2_0(load):
     """``load()`` a model 0.2.0 saved; return it and the estimators that warned.
 

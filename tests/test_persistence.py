@@ -6,7 +6,7 @@ import warnings
 
 import numpy as np
 import pytest
-from _saved_motions import load_saved_by_0_2_0, saved_motions
+from _saved_motions import ESTIMATORS_SAVED, load_saved_by_0_2_0, saved_motions
 from numpy.testing import assert_array_equal
 
 import skcopula._version
@@ -237,12 +237,7 @@ def test_load_model_reads_a_fusion_saved_by_0_2_0():
     expected = np.load(data / "fusion-0.2.0.npz")
     assert "skcopula.nearest.DistanceFusion" in skops_io.get_untrusted_types(file=path)
     model, warned = load_saved_by_0_2_0(lambda: load_model(path))
-    assert warned == {
-        "DistanceFusion",
-        "CopulaMatrices",
-        "MarginalQuantiles",
-        "NearestTemplate",
-    }
+    assert warned == ESTIMATORS_SAVED["fusion"]
     assert type(model) is DistanceFusion
     X, _ = saved_motions()
     # within rounding, as the pickle of 0.2.0 (test_persistence_version)
@@ -269,12 +264,7 @@ def test_load_model_reads_a_recognizer_saved_by_0_2_0():
         "skcopula.recognizer._PooledVote",
     } <= set(skops_io.get_untrusted_types(file=path))
     model, warned = load_saved_by_0_2_0(lambda: load_model(path))
-    assert warned == {
-        "CopulaRecognizer",
-        "LowPassResampler",
-        "DependenceFeatures",
-        "OpenSetClassifier",
-    }
+    assert warned == ESTIMATORS_SAVED["recognizer"]
     assert type(model) is skcopula.CopulaRecognizer
     X, _ = saved_motions()
     # Within rounding, as the pickle of 0.2.0: the linear part is now summed
@@ -298,7 +288,7 @@ def test_load_model_reads_a_one_block_template_pipeline_saved_by_0_2_0():
     model, warned = load_saved_by_0_2_0(
         lambda: load_model(data / "templates-0.2.0.skops")
     )
-    assert warned == {"CopulaMatrices", "NearestTemplate"}
+    assert warned == ESTIMATORS_SAVED["templates"]
     X, _ = saved_motions()
     np.testing.assert_array_equal(model.transform(X), expected["distances"])
     assert np.array_equal(model.predict(X).astype(str), expected["predict"])

@@ -5,7 +5,7 @@ import warnings
 
 import numpy as np
 import pytest
-from _saved_motions import load_saved_by_0_2_0, saved_motions
+from _saved_motions import ESTIMATORS_SAVED, load_saved_by_0_2_0, saved_motions
 from sklearn.base import BaseEstimator, ClassifierMixin, clone
 
 import skcopula
@@ -171,13 +171,7 @@ def test_recognizer_pickled_before_the_package_split_loads_and_predicts_the_same
     assert b"_transformer" not in raw and b"_pool" not in raw
     assert str(expected["version"]) == "0.2.0"
     model, warned = load_saved_by_0_2_0(lambda: pickle.loads(raw))
-    # its estimators, the views' re-samplers and features, the open-set wrapper
-    assert warned == {
-        "CopulaRecognizer",
-        "LowPassResampler",
-        "DependenceFeatures",
-        "OpenSetClassifier",
-    }
+    assert warned == ESTIMATORS_SAVED["recognizer"]
     assert isinstance(model, CopulaRecognizer)
     # Within rounding, not bit for bit: the linear part is now summed row by
     # row (einsum) where 0.2.0 took a matrix product of one row.
@@ -209,12 +203,7 @@ def test_fusion_pickled_at_its_old_path_loads_and_gives_the_same_distances():
     assert DistanceFusion.__module__ == "skcopula.fusion"
     assert str(expected["version"]) == "0.2.0"
     model, warned = load_saved_by_0_2_0(lambda: pickle.loads(raw))
-    assert warned == {
-        "DistanceFusion",
-        "CopulaMatrices",
-        "MarginalQuantiles",
-        "NearestTemplate",
-    }
+    assert warned == ESTIMATORS_SAVED["fusion"]
     assert type(model) is DistanceFusion
     X, y = saved_motions()
     # Within rounding, not bit for bit: the Spearman matrices of 0.2.0 differ
@@ -254,7 +243,7 @@ def test_one_block_template_pipeline_pickled_by_0_2_0_predicts_the_same():
     model, warned = load_saved_by_0_2_0(
         lambda: pickle.loads((data / "templates-0.2.0.pkl").read_bytes())
     )
-    assert warned == {"CopulaMatrices", "NearestTemplate"}
+    assert warned == ESTIMATORS_SAVED["templates"]
     # fitted on the old form, given the new one
     assert model[-1].n_features_in_ == 1
     assert CopulaMatrices().fit(X).transform(X).shape == (15, 2, 2)
