@@ -477,8 +477,8 @@ def _releases():
 def _unreleased_entries():
     """The entries (list items) of the CHANGELOG's [Unreleased] section."""
     text = CHANGELOG.read_text(encoding="utf-8")
-    body = re.split(r"^## \[Unreleased\]$", text, flags=re.M)[1]
-    body = re.split(r"^## \[", body, flags=re.M)[0]
+    parts = re.split(r"^## \[Unreleased\]$", text, flags=re.M)
+    body = re.split(r"^## \[", parts[1], flags=re.M)[0] if len(parts) > 1 else ""
     return re.findall(r"^- ", body, flags=re.M)
 
 
