@@ -13,12 +13,18 @@ method is a multi-scale window search:
    its length suits that class (the duration prior: within
    ``duration_tolerance`` of the shortest and longest training motions of
    the class), and it moves as much as that class's motions do (the
-   activity gate, ``activity_rate``: idle time is little motion). Its score is the margin to rejection, ``1 -
-   unknown_score``, or the largest class probability when the classifier
-   cannot reject.
-2. *Non-maximum suppression.* Candidates are taken best score first; a
-   candidate that overlaps one already taken by more than ``max_overlap``
-   of the shorter of the two is dropped (whatever its label).
+   activity gate, ``activity_rate``: idle time is little motion). Its score
+   is the margin to rejection, ``1 - unknown_score``, and with an idle class
+   at most its margin to the idle class (``idle_margin``: the idle class's
+   unknown score minus its own), or the largest class probability when the
+   classifier cannot reject.
+2. *Non-maximum suppression.* Candidates are taken best first; a candidate
+   that overlaps one already taken by more than ``max_overlap`` of the
+   shorter of the two is dropped (whatever its label). "Best" is the score
+   plus ``agreement`` times the scores of the other candidates of the same
+   label that would match the same motion (intersection over union at
+   least 1/2, any scale): a label that holds over neighbouring windows
+   beats one window of another label a hop away.
 3. *Commitment.* A candidate taken in step 2 becomes an event ``delay``
    frames after its end (the median training length by default): later
    windows can no longer replace it. This makes the spotter causal, so
@@ -46,6 +52,7 @@ from ._compat import final_estimator
 from ._sequences import check_sequence_labels, motion_lengths, validate_motions
 from ._unknown import resolve_unknown_label
 from .metrics import events_to_frames
+from .metrics._events import _iou
 from .recognizer import CopulaRecognizer
 from .rejection import OpenSetClassifier
 
@@ -53,6 +60,10 @@ __all__ = ["EVENT_COLUMNS", "MotionSpotter", "idle_windows"]
 
 #: Columns of an events table, in order.
 EVENT_COLUMNS = ("start", "end", "label", "score")
+
+#: Candidates agree when they would match the same motion (the IoU of the
+#: event scores' default).
+_AGREE_IOU = 0.5
 
 
 def idle_windows(
@@ -187,6 +198,19 @@ class MotionSpotter(BaseEstimator):
     activity_segments : int, default=6
         Parts of a window for the activity gate (at most the shortest
         training motion over five, so that every part has five frames).
+    agreement : float, default=0.5
+        Weight, >= 0, of the agreeing candidates in the suppression: a
+        candidate is ranked by its score plus ``agreement`` times the sum of
+        the scores of the other candidates with its label whose intersection
+        over union with it is at least 1/2 (of any scale; those that have
+        ended by the decision, so :meth:`update` stays causal). 0 ranks by
+        the score alone. The events keep their own window's score.
+    idle_margin : bool, default=True
+        With a classifier that rejects and examples of "nothing" in
+        :meth:`fit`, a window's score is the smaller of its margin to
+        rejection and its margin to the idle class (the idle class's
+        unknown score minus that of the window's class, in the same unit):
+        a window nearly as close to idle as to its class scores low.
 
     Attributes
     ----------
@@ -283,6 +307,8 @@ class MotionSpotter(BaseEstimator):
         delay=None,
         activity_rate=0.05,
         activity_segments=6,
+        agreement=0.5,
+        idle_margin=True,
     ):
         self.classifier = classifier
         self.scales = scales
@@ -292,6 +318,8 @@ class MotionSpotter(BaseEstimator):
         self.delay = delay
         self.activity_rate = activity_rate
         self.activity_segments = activity_segments
+        self.agreement = agreement
+        self.idle_margin = idle_margin
 
     # ------------------------------------------------------------------
     # fit
@@ -310,6 +338,7 @@ class MotionSpotter(BaseEstimator):
             ("stride", lambda v: 0 < v <= 1, "a fraction in (0, 1]"),
             ("duration_tolerance", lambda v: v >= 0, "a number >= 0"),
             ("max_overlap", lambda v: 0 <= v < 1, "a fraction in [0, 1)"),
+            ("agreement", lambda v: v >= 0, "a number >= 0"),
         ):
             v = getattr(self, name)
             if not (_finite_number(v) and inside(v)):
@@ -323,6 +352,10 @@ class MotionSpotter(BaseEstimator):
         if r is not None and not (_finite_number(r) and 0 <= r < 1):
             raise ValueError(
                 f"activity_rate must be None or a fraction in [0, 1); got {r!r}."
+            )
+        if not isinstance(self.idle_margin, (bool, np.bool_)):
+            raise ValueError(
+                f"idle_margin must be True or False; got {self.idle_margin!r}."
             )
         k = self.activity_segments
         if not isinstance(k, Integral) or isinstance(k, bool) or k < 1:
@@ -387,6 +420,15 @@ class MotionSpotter(BaseEstimator):
                 "OpenSetClassifier for rejection)."
             )
         self._classifier_classes = np.asarray(self.classifier_.classes_)
+        self._idle_index = None
+        if (
+            self.idle_margin
+            and self.idle_label_ is not None
+            and self._open_set is not None
+        ):
+            self._idle_index = int(
+                np.flatnonzero(self._classifier_classes == self.idle_label_)[0]
+            )
         self.unknown_label_ = getattr(
             self.classifier_, "unknown_label_", resolve_unknown_label("auto", classes)
         )
@@ -541,9 +583,13 @@ class MotionSpotter(BaseEstimator):
                 "ignore", message="X does not have valid feature names"
             )
             if self._open_set is not None:
-                unknown, nearest = self._open_set._unknown_nearest(W)
-                accepted = unknown <= 1.0
-                return nearest, 1.0 - unknown, accepted
+                ratio, nearest = self._open_set._unknown_matrix(W)
+                unknown = ratio[np.arange(len(W)), nearest]
+                score = 1.0 - unknown
+                if self._idle_index is not None:
+                    # Margin to the idle class too, in the same unit.
+                    score = np.minimum(score, ratio[:, self._idle_index] - unknown)
+                return nearest, score, unknown <= 1.0
             proba = np.asarray(self.classifier_.predict_proba(W))
         nearest = proba.argmax(axis=1)
         return nearest, proba[np.arange(len(proba)), nearest], np.ones(len(W), bool)
@@ -595,6 +641,26 @@ class MotionSpotter(BaseEstimator):
         inter = min(a[1], b[1]) - max(a[0], b[0])
         return inter > self.max_overlap * min(a[1] - a[0], b[1] - b[0])
 
+    def _arrive(self, c):
+        """Candidate ``c`` joins the pool; it and its agreeing candidates add up."""
+        self._pool.append(c)
+        support = c[3]
+        if self.agreement:
+            # The other candidates of its label that would match the same
+            # motion (intersection over union >= 1/2, any scale).
+            same = self._seen.setdefault(c[2], [])
+            if same:
+                s, e = np.array([(a[0], a[1]) for a in same]).T
+                agree = np.flatnonzero(
+                    _iou(s, e, np.array([c[0]]), np.array([c[1]]))[:, 0] >= _AGREE_IOU
+                )
+                for j in agree.tolist():
+                    other = same[j]
+                    support += self.agreement * other[3]
+                    self._support[other[:2]] += self.agreement * c[3]
+            same.append(c)
+        self._support[c[:2]] = support
+
     def _decide(self, now, final=False):
         """Commit the candidates taken whose end is ``delay_`` frames before ``now``."""
         # A candidate in conflict with an event is dropped for good (before
@@ -605,7 +671,7 @@ class MotionSpotter(BaseEstimator):
                 for c in self._pool
                 if not any(self._conflict(c, k) for k in self._recent)
             ),
-            key=lambda c: -c[3],
+            key=lambda c: -self._support[c[:2]],
         )
         taken = []
         for c in pool:
@@ -624,7 +690,29 @@ class MotionSpotter(BaseEstimator):
             for c in pool
             if c not in committed and not any(self._conflict(c, k) for k in committed)
         ]
+        # A new candidate ends after now: the candidates it can agree with
+        # (intersection over union >= 1/2) end after now - 2 * longest; the
+        # supports are kept for those and for the pool.
+        horizon = now - 2 * int(self.scales_[-1])
+        self._seen = {
+            lab: [c for c in same if c[1] > horizon] for lab, same in self._seen.items()
+        }
+        keep = {c[:2] for c in self._pool}
+        self._support = {
+            k: v for k, v in self._support.items() if k[1] > horizon or k in keep
+        }
         return [(*c, now) for c in committed]
+
+    #: What :meth:`reset` sets and :meth:`update` moves on.
+    _ONLINE_STATE = (
+        "_buffer",
+        "_offset",
+        "_pool",
+        "_recent",
+        "_seen",
+        "_support",
+        "n_seen_",
+    )
 
     def reset(self):
         """Start a new stream: forget the frames and candidates of :meth:`update`.
@@ -638,6 +726,8 @@ class MotionSpotter(BaseEstimator):
         self._offset = 0  # stream index of the buffer's first frame
         self._pool = []
         self._recent = []
+        self._seen = {}  # label -> recent candidates (agreement)
+        self._support = {}  # (start, end) -> score with the agreeing candidates
         self.n_seen_ = 0
         return self
 
@@ -682,11 +772,12 @@ class MotionSpotter(BaseEstimator):
             i = 0
             for now in times:
                 while i < len(cands) and cands[i][1] <= now:
-                    self._pool.append(cands[i])
+                    self._arrive(cands[i])
                     i += 1
                 if any(c[1] + self.delay_ <= now for c in self._pool):
                     rows.extend(self._decide(now))
-            self._pool.extend(cands[i:])
+            for c in cands[i:]:
+                self._arrive(c)
         keep = int(self.scales_[-1])
         self._buffer = buffer[-keep:]
         self._offset = self.n_seen_ - len(self._buffer)
@@ -731,14 +822,15 @@ class MotionSpotter(BaseEstimator):
                 f"recording has {len(values)} frames, fewer than the shortest "
                 f"training motion ({self.min_length_} frames)."
             )
-        state = (self._buffer, self._offset, self._pool, self._recent, self.n_seen_)
+        state = {name: getattr(self, name) for name in self._ONLINE_STATE}
         try:
             self.reset()
             found = self.update(values)
             rest = self._decide(self.n_seen_, final=True)
             events = pd.concat([found, self._table(rest)], ignore_index=True)
         finally:
-            self._buffer, self._offset, self._pool, self._recent, self.n_seen_ = state
+            for name, value in state.items():
+                setattr(self, name, value)
         return events.sort_values("start", kind="stable").reset_index(drop=True)
 
     def predict_frames(self, recording):
