@@ -48,8 +48,9 @@ from sklearn.base import BaseEstimator, clone
 from sklearn.utils import check_random_state
 from sklearn.utils.validation import check_is_fitted
 
-from ._compat import final_estimator
-from ._sequences import check_sequence_labels, motion_lengths, validate_motions
+from ._labels import check_sequence_labels
+from ._pipelines import final_estimator
+from ._sequences import motion_lengths, validate_motions
 from ._unknown import resolve_unknown_label
 from .metrics import events_to_frames
 from .metrics._events import _iou
