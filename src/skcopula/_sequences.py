@@ -230,6 +230,9 @@ def _check_motions(X, min_frames, allow_nan, name):
         )
     if len(X) == 0:
         raise ValueError(f"{name} holds zero motions; at least one is needed.")
+    plain = _plain_motions(X, min_frames)
+    if plain is not None:
+        return plain, None, None
 
     motions = []
     columns0, first_frame = None, None
@@ -270,6 +273,36 @@ def _check_motions(X, min_frames, allow_nan, name):
     if len(lengths) == 1:
         return np.stack(motions), feature_names, first_frame
     return motions, feature_names, first_frame
+
+
+def _plain_motions(X, min_frames):
+    """The internal form of a list of valid real 2-D arrays, checked in bulk.
+
+    The common case (the motions of a reader or of a split), checked with a
+    few operations on the whole collection instead of a pass per motion:
+    every motion a real numeric 2-D ndarray, all of one channel count (at
+    least 1) and of at least ``min_frames`` frames, and their sum finite
+    (:func:`_check_finite`'s fast path). The result is the motion-by-motion
+    loop's, value for value. None for anything else (DataFrames, nested
+    lists, a motion any check refuses, a NaN even where allowed): the loop
+    then gives its result or the error naming the motion.
+    """
+    if not all(
+        isinstance(x, np.ndarray) and x.ndim == 2 and x.dtype.kind in "biuf" for x in X
+    ):
+        return None
+    channels = {x.shape[1] for x in X}
+    lengths = {x.shape[0] for x in X}
+    if len(channels) != 1 or 0 in channels or min(lengths) < min_frames:
+        return None
+    with np.errstate(over="ignore", invalid="ignore"):
+        if len(lengths) == 1:
+            motions = np.stack(X, dtype=np.float64)
+            finite = np.isfinite(motions.sum())
+        else:
+            motions = [np.ascontiguousarray(x, dtype=np.float64) for x in X]
+            finite = np.isfinite(sum(float(x.sum()) for x in motions))
+    return motions if finite else None
 
 
 class TimeMajorArray(np.ndarray):

@@ -83,10 +83,19 @@ def quantiles_validated(motions, n_quantiles):
     """
     levels = quantile_levels(n_quantiles)
     if isinstance(motions, np.ndarray):
-        return _sorted_quantiles(np.sort(motions, axis=1), levels)
+        return sorted_quantiles(np.sort(motions, axis=1), n_quantiles)
     return np.stack(
         [_sorted_quantiles(np.sort(m, axis=0)[np.newaxis], levels)[0] for m in motions]
     )
+
+
+def sorted_quantiles(S, n_quantiles):
+    """:func:`quantiles_validated` of motions ``(n, T, m)`` already sorted along frames.
+
+    For a caller that sorts the frames once for several uses (the
+    recogniser's views); ``(n, m, n_quantiles)``, the same values.
+    """
+    return _sorted_quantiles(S, quantile_levels(n_quantiles))
 
 
 def _sorted_quantiles(S, levels):

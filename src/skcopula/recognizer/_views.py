@@ -22,7 +22,7 @@ import numpy as np
 from .._resampling import LinearResampling
 from .._segments import segment_bounds, with_velocity
 from .._sequences import mark_time_major
-from ..marginals import quantile_levels, quantiles_validated
+from ..marginals import quantile_levels, quantiles_validated, sorted_quantiles
 from ..preprocessing import low_pass
 from ._serial import _rank_autocorrelation, _serial_ranks
 
@@ -87,7 +87,8 @@ class ViewBatch:
     The motions are low-pass filtered once when the transformer has a
     ``cutoff``; :meth:`resampled` re-samples them linearly to any length
     (once per length), :attr:`positions` at ``n_points`` frames,
-    :attr:`velocity` their positions and first differences;
+    :attr:`velocity` their positions and first differences,
+    :attr:`sorted_velocity` those sorted along the frames;
     :meth:`shared` keeps any other intermediate result of the batch.
     """
 
@@ -122,6 +123,11 @@ class ViewBatch:
     def velocity(self):
         """Positions and first differences at ``n_points``, ``(n, T - 1, 2 m)``."""
         return self.shared("velocity", lambda: with_velocity(self.positions))
+
+    @property
+    def sorted_velocity(self):
+        """:attr:`velocity` sorted along the frames (quantiles and copula image)."""
+        return self.shared("sorted velocity", lambda: np.sort(self.velocity, axis=1))
 
 
 def _quantile_names(channels, n_quantiles, tag=""):
@@ -162,7 +168,8 @@ def _dependence(batch):
     rho = gram[:, iu[0], iu[1]]
     if not _has_image(batch.views):
         return rho
-    return np.concatenate([rho, copula_image(batch.velocity)], axis=1)
+    image = copula_image(batch.velocity, sorted_values=batch.sorted_velocity)
+    return np.concatenate([rho, image], axis=1)
 
 
 def _has_image(views):
@@ -170,7 +177,7 @@ def _has_image(views):
     return getattr(views, "copula_image_", False)
 
 
-def copula_image(V, levels=IMAGE_LEVELS):
+def copula_image(V, levels=IMAGE_LEVELS, sorted_values=None):
     """The empirical copula of every pair of channels at a grid of points.
 
     For channels ``a < b`` of a motion of ``n`` frames, the paper's
@@ -187,6 +194,8 @@ def copula_image(V, levels=IMAGE_LEVELS):
         Validated motions (here: positions and velocities).
     levels : sequence of float in (0, 1]
         The grid's levels ``u``; ``floor(u n)`` must be at least 1.
+    sorted_values : ndarray of shape (n_motions, n_frames, k), default=None
+        ``np.sort(V, axis=1)`` when the caller has it already.
 
     Returns
     -------
@@ -204,7 +213,9 @@ def copula_image(V, levels=IMAGE_LEVELS):
     n, T, k = V.shape
     g = len(levels)
     order = np.floor(np.asarray(levels) * T).astype(np.intp)  # i = floor(u n)
-    below = V[:, :, np.newaxis, :] <= np.sort(V, axis=1)[:, order - 1][:, np.newaxis]
+    if sorted_values is None:
+        sorted_values = np.sort(V, axis=1)
+    below = V[:, :, np.newaxis, :] <= sorted_values[:, order - 1][:, np.newaxis]
     below = below.reshape(n, T, g * k).astype(np.float64)  # columns (level, channel)
     # counts of frames, exact in floating point whatever the order of the sums
     counts = np.matmul(below.transpose(0, 2, 1), below).reshape(n, g, k, g, k)
@@ -321,9 +332,9 @@ VIEW_TABLE = {
         width=lambda views, m: len(views.serial_lags_) * 2 * m,
     ),
     "quantiles": View(
-        features=lambda batch: quantiles_validated(batch.velocity, N_QUANTILES).reshape(
-            batch.n_motions, -1
-        ),
+        features=lambda batch: sorted_quantiles(
+            batch.sorted_velocity, N_QUANTILES
+        ).reshape(batch.n_motions, -1),
         names=lambda views, channels: _quantile_names(
             _velocity_names(channels), N_QUANTILES
         ),
