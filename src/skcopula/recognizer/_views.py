@@ -215,13 +215,18 @@ def copula_image(V, levels=IMAGE_LEVELS, sorted_values=None):
     order = np.floor(np.asarray(levels) * T).astype(np.intp)  # i = floor(u n)
     if sorted_values is None:
         sorted_values = np.sort(V, axis=1)
-    below = V[:, :, np.newaxis, :] <= sorted_values[:, order - 1][:, np.newaxis]
-    below = below.reshape(n, T, g * k).astype(np.float64)  # columns (level, channel)
-    # counts of frames, exact in floating point whatever the order of the sums
-    counts = np.matmul(below.transpose(0, 2, 1), below).reshape(n, g, k, g, k)
-    counts = counts.transpose(0, 2, 4, 1, 3)  # (n, a, b, u, v)
+    thresholds = sorted_values[:, order - 1, :, np.newaxis]  # (n, level, channel, 1)
+    below = np.ascontiguousarray(V.transpose(0, 2, 1))[:, np.newaxis] <= thresholds
+    # Counts of frames: integers, exact in float32 below 2**24 frames whatever
+    # the order of the sums (and the cheaper product); rows (level, channel).
+    dtype = np.float32 if T < 2**24 else np.float64
+    below = below.reshape(n, g * k, T).astype(dtype)
+    counts = np.matmul(below, below.transpose(0, 2, 1)).reshape(n, -1)
+    # pair (a < b) by pair, u then v: entry (u k + a, v k + b)
     a, b = np.triu_indices(k, k=1)
-    return counts[:, a, b].reshape(n, -1) / T
+    u = np.arange(g) * k
+    pick = (u[:, None] + a[:, None, None]) * (g * k) + u + b[:, None, None]
+    return counts[:, pick.reshape(-1)].astype(np.float64) / T
 
 
 def _image_width(views, m):
