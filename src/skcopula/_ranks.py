@@ -3,8 +3,7 @@
 The rank engine of every rank-based measure (:mod:`skcopula.dependence`) and
 of the recogniser's serial view: every channel of every motion ranked over
 its frames with mid-ranks, minus their mean, a cache-sized chunk of motions
-at a time (:func:`centred_midranks`, :func:`centred_midranks_rows`; several
-windows of the frames from one sort, :func:`centred_midranks_windows`), and the
+at a time (:func:`centred_midranks`, :func:`centred_midranks_rows`), and the
 normalisation of a Gram matrix of such ranks into correlations, where a
 channel without variation gets 0 (:func:`normalised_gram`), and the last
 step of every correlation matrix, rounding clipped to [-1, 1] and the unit
@@ -19,7 +18,6 @@ from ._sequences import motion_slices
 __all__ = [
     "centred_midranks",
     "centred_midranks_rows",
-    "centred_midranks_windows",
     "chunks",
     "clip_correlation",
     "normalised_gram",
@@ -127,18 +125,10 @@ def _midranks_block(values, out):
     half-integers and so is their mean, hence every value is exact in
     float64, whichever way it is computed.
     """
-    order, sorted_values = _sort_rows(values)
-    return _midranks_sorted(order, sorted_values, values.shape[1], out)
-
-
-def _midranks_sorted(order, sorted_values, n_frames, out):
-    """:func:`_midranks_block` from the rows' sort: ``order`` and the sorted values.
-
-    ``order`` holds flat indices into ``out.ravel()`` (as :func:`_sort_rows`
-    gives them), ``sorted_values`` the values in that order.
-    """
-    size = sorted_values.size
+    n_frames = values.shape[1]
+    size = values.size
     flat = out.reshape(-1)
+    order, sorted_values = _sort_rows(values)
     new_group = np.empty(size, dtype=bool)
     np.not_equal(sorted_values[1:], sorted_values[:-1], out=new_group[1:])
     new_group[::n_frames] = True
@@ -191,33 +181,6 @@ def centred_midranks(batch):
         values = np.ascontiguousarray(batch[part].transpose(0, 2, 1))
         _midranks_block(values.reshape(-1, n_frames), out[part].reshape(-1, n_frames))
     return out
-
-
-def centred_midranks_windows(batch, windows):
-    """:func:`centred_midranks` of ``batch[:, a:b]`` for every ``(a, b)`` of ``windows``.
-
-    One sort of every channel of every motion serves all the windows: the
-    frames of a window, taken in the sorted order of the whole motion, are
-    the window sorted (its ties together), and its mid-ranks follow from
-    them as from its own sort (:func:`_midranks_sorted`), the same
-    half-integers. Returns one ``(n, m, b - a)`` array per window.
-    """
-    n, n_frames, m = batch.shape
-    outs = [np.empty((n, m, b - a)) for a, b in windows]
-    for part in chunks(n, 8 * n_frames * m):
-        values = np.ascontiguousarray(batch[part].transpose(0, 2, 1))
-        values = values.reshape(-1, n_frames)
-        rows = len(values)
-        order, sorted_values = _sort_rows(values)
-        frames = order.reshape(rows, n_frames) % n_frames
-        for (a, b), out in zip(windows, outs, strict=True):
-            keep = (frames >= a) & (frames < b)
-            width = b - a
-            at = (frames[keep] - a).reshape(rows, width)
-            at += np.arange(0, rows * width, width)[:, np.newaxis]
-            block = out[part].reshape(-1, width)
-            _midranks_sorted(at.ravel(), sorted_values[keep.ravel()], width, block)
-    return outs
 
 
 def clip_correlation(out, *, unit_diagonal=True):

@@ -241,10 +241,9 @@ def pyramid_blocks(
             for measure in measures:
                 values = dependence._dependence_validated(timed, measure)
                 blocks.append(("dependence", measure, level, s, values))
-            if lags:  # every lag from one sort of the segment's channels
-                values = dependence._lagged_validated(segment, lags)
-                for j, lag in enumerate(lags):
-                    blocks.append(("lagged", lag, level, s, values[:, j]))
+            for lag in lags or ():
+                values = dependence._lagged_validated(segment, lag)
+                blocks.append(("lagged", lag, level, s, values))
             if n_quantiles is not None:
                 values = quantiles_validated(segment, n_quantiles)
                 marginal.append(("marginal", None, level, s, values))

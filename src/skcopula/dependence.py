@@ -36,13 +36,7 @@ N. Blomqvist, "On a measure of dependence between two random variables",
 import numpy as np
 
 from ._memory import check_fits_in_memory
-from ._ranks import (
-    centred_midranks,
-    centred_midranks_windows,
-    chunks,
-    clip_correlation,
-    normalised_gram,
-)
+from ._ranks import centred_midranks, chunks, clip_correlation, normalised_gram
 from ._sequences import check_motions
 
 __all__ = [
@@ -583,20 +577,14 @@ def _check_lag(lag, *, given=None):
     return float(lag)
 
 
-def _lagged_batch(batch, lags):
-    """Lagged Spearman matrices ``(n, len(lags), m, m)``, from one sort per channel."""
-    n, n_frames, m = batch.shape
-    steps = [lag_frames(lag, n_frames) for lag in lags]
-    windows = [w for d in steps for w in ((0, n_frames - d), (d, n_frames))]
-    ranks = centred_midranks_windows(batch, windows)
-    out = np.empty((n, len(lags), m, m))
-    for j in range(len(lags)):
-        lead, follow = ranks[2 * j], ranks[2 * j + 1]
-        cov = np.matmul(lead, follow.transpose(0, 2, 1))
-        var_lead = np.einsum("nit,nit->ni", lead, lead)
-        var_follow = np.einsum("nit,nit->ni", follow, follow)
-        out[:, j] = normalised_gram(cov, var_lead, var_follow)
-    return out
+def _lagged_batch(batch, lag):
+    d = lag_frames(lag, batch.shape[1])
+    lead = centred_midranks(batch[:, :-d])
+    follow = centred_midranks(batch[:, d:])
+    cov = np.matmul(lead, follow.transpose(0, 2, 1))
+    var_lead = np.einsum("nit,nit->ni", lead, lead)
+    var_follow = np.einsum("nit,nit->ni", follow, follow)
+    return normalised_gram(cov, var_lead, var_follow)
 
 
 def lagged_spearman(X, lag):
@@ -640,12 +628,12 @@ def lagged_spearman(X, lag):
     1.0 True
     """
     lag = _check_lag(lag)
-    return _apply(X, lambda batch: _lagged_batch(batch, (lag,))[:, 0])
+    return _apply(X, lambda batch: _lagged_batch(batch, lag))
 
 
-def _lagged_validated(motions, lags):
-    """:func:`lagged_spearman` at every lag, ``(n, len(lags), m, m)``, of validated motions."""
-    return _run_kernel(motions, lambda batch: _lagged_batch(batch, lags))
+def _lagged_validated(motions, lag):
+    """:func:`lagged_spearman` of motions already in the internal form."""
+    return _run_kernel(motions, lambda batch: _lagged_batch(batch, lag))
 
 
 # The literal construction of the paper (Section II.B), for reference.
