@@ -177,7 +177,7 @@ class CopulaRecognizer(
     temperature is the median squared distance between templates, and the
     trees do not join (fewer than 5 motions per class).
 
-    The features are computed in batches of at most 256 motions and about
+    The features are computed in batches of at most 512 motions and about
     16 MiB of working memory. ``predict``, ``decision_function``,
     ``predict_proba``, ``unknown_score`` and ``unknown_distances`` run the
     views batch by batch (and the vote on the features of as many motions

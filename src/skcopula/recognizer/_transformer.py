@@ -12,8 +12,10 @@ from ..preprocessing import LowPassResampler
 from ._serial import _serial_points, serial_lags
 from ._views import IMAGE_MAX_CHANNELS, LAGS, VIEW_TABLE, VIEWS, ViewBatch
 
-#: Motions per batch when features are computed (bounds the memory).
-_BATCH = 256
+#: Most motions per batch when features are computed (``_BATCH_BYTES`` bounds
+#: the memory; fewer, larger batches of short motions spend less time in
+#: Python per motion).
+_BATCH = 512
 #: Working memory of one batch (bytes): the features of a batch and the
 #: temporaries of its views (of its re-sampled frames, velocities and ranks)
 #: are about ``_BATCH_COPIES`` copies of its features and of its re-sampled
