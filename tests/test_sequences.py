@@ -181,6 +181,32 @@ def test_check_motions_finite_check_names_first_bad_value():
     assert check_motions(big)[0].shape == (2, 4, 2)
 
 
+@pytest.mark.parametrize("equal", [True, False])
+def test_check_motions_list_checked_in_bulk_names_the_motion(equal):
+    """A list of plain arrays, checked in bulk, gives the values and errors of one by one."""
+    rng = np.random.default_rng(0)
+    X = [rng.integers(-5, 5, size=(6 if equal else 6 + i, 2)) for i in range(5)]
+    motions, _ = check_motions(X)
+    for given, got in zip(X, motions, strict=True):
+        assert got.dtype == np.float64 and np.array_equal(got, given)
+    assert isinstance(motions, np.ndarray) == equal
+    big = [np.full((4, 2), 1e308)] * 3  # the sum overflows, the values are finite
+    assert check_motions(big)[0].shape == (3, 4, 2)
+    bad = [x.astype(float) for x in X]
+    bad[3][2, 1] = np.nan
+    with pytest.raises(
+        ValueError, match=r"X\[3\] contains NaN \(first at index \(2, 1\)"
+    ):
+        check_motions(bad)
+    assert np.isnan(check_motions(bad, allow_nan=True)[0][3][2, 1])
+    with pytest.raises(ValueError, match=r"X\[2\] has 1 frame\(s\); at least 2"):
+        check_motions([*X[:2], np.zeros((1, 2)), *X[3:]])
+    with pytest.raises(ValueError, match=r"X\[4\] has 3 channels, but X\[0\] has 2"):
+        check_motions([*X[:4], np.zeros((6, 3))])
+    with pytest.raises(ValueError, match=r"Complex data not supported: X\[1\]"):
+        check_motions([X[0], X[1] * 1j, *X[2:]])
+
+
 @pytest.mark.parametrize("max_motions", [None, 1, 3])
 @pytest.mark.parametrize("size", [0, 1, 7, 100, 250, 1000])
 def test_motion_slices_one_size_per_motion_equals_one_size(size, max_motions):
