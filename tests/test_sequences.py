@@ -190,6 +190,9 @@ def test_check_motions_list_checked_in_bulk_names_the_motion(equal):
     for given, got in zip(X, motions, strict=True):
         assert got.dtype == np.float64 and np.array_equal(got, given)
     assert isinstance(motions, np.ndarray) == equal
+    subclassed = check_motions([np.asmatrix(x) for x in X])[0]  # plain arrays out
+    items = [subclassed] if equal else subclassed
+    assert all(type(m) is np.ndarray for m in items)
     big = [np.full((4, 2), 1e308)] * 3  # the sum overflows, the values are finite
     assert check_motions(big)[0].shape == (3, 4, 2)
     bad = [x.astype(float) for x in X]

@@ -297,7 +297,8 @@ def _plain_motions(X, min_frames):
         return None
     with np.errstate(over="ignore", invalid="ignore"):
         if len(lengths) == 1:
-            motions = np.stack(X, dtype=np.float64)
+            # plain arrays, as the loop's np.asarray makes them (no subclass)
+            motions = np.stack([np.asarray(x) for x in X], dtype=np.float64)
             finite = np.isfinite(motions.sum())
         else:
             motions = [np.ascontiguousarray(x, dtype=np.float64) for x in X]
