@@ -53,9 +53,3 @@ class MotionInputMixin:
         tags.input_tags.two_d_array = False
         tags.input_tags.three_d_array = True
         return tags
-
-
-# Moved to skcopula._pipelines and skcopula._messages; the recogniser and the
-# spotter still import them from here.
-from ._messages import shown as shown  # noqa: E402
-from ._pipelines import final_estimator as final_estimator  # noqa: E402

@@ -605,9 +605,3 @@ def channel_names(estimator, n_channels):
     if names is None:
         return [f"ch{i}" for i in range(n_channels)]
     return [str(c) for c in names]
-
-
-# The label checks live in skcopula._labels; the recogniser and the spotter
-# still import them from here.
-from ._labels import check_sequence_labels as check_sequence_labels  # noqa: E402
-from ._labels import encode_sequence_labels as encode_sequence_labels  # noqa: E402

@@ -9,14 +9,12 @@ from sklearn.pipeline import Pipeline
 from sklearn.utils.metaestimators import available_if
 from sklearn.utils.validation import check_is_fitted
 
-from .._compat import Interval, MotionInputMixin, _fit_context, shown
+from .._compat import Interval, MotionInputMixin, _fit_context
 from .._covariance import SharedCovariance, class_locations
+from .._labels import encode_sequence_labels
+from .._messages import shown
 from .._persistence import VersionedPickleMixin
-from .._sequences import (
-    channel_names,
-    encode_sequence_labels,
-    validate_motions,
-)
+from .._sequences import channel_names, validate_motions
 from ..rejection import OpenSetMixin, model_can_reject
 from ..templates import weighted_templates
 from ._pool import DEFAULT_EXPERTS, EXPERTS, _PooledVote
