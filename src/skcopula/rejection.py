@@ -543,11 +543,15 @@ class OpenSetClassifier(
     # ------------------------------------------------------------------
     # predictions
 
-    def _nearest(self, X):
-        """Thresholded score of every motion and the index of its class."""
+    def _thresholded(self, X):
+        """Thresholded scores ``(n_motions, n_classes)`` and every motion's nearest class."""
         check_is_fitted(self)
         S, U = self._scores(X)
-        nearest = S.argmin(axis=1)
+        return U, S.argmin(axis=1)
+
+    def _nearest(self, X):
+        """Thresholded score of every motion and the index of its class."""
+        U, nearest = self._thresholded(X)
         return U[np.arange(U.shape[0]), nearest], nearest
 
     def predict(self, X):
@@ -608,9 +612,7 @@ class OpenSetClassifier(
         were the motion's nearest (the spotter's margin to its idle class),
         from one scoring of ``X``.
         """
-        check_is_fitted(self)
-        S, U = self._scores(X)
-        nearest = S.argmin(axis=1)
+        U, nearest = self._thresholded(X)
         unit = self._unknown_units
         offset = (
             self.score_offset_
