@@ -151,16 +151,15 @@ def test_recognizer_coef_reproduces_decision(fitted_with_trees):
     ("experts", "per_class"),
     [
         (("ridge", "template"), 22),
-        (EXPERTS, 4),
-        (DEFAULT_EXPERTS, 21),
+        (("ridge", "template", "trees"), 4),
+        (("ridge", "template", "trees"), 21),
     ],
 )
 def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class):
-    """Without the trees, coef_ alone gives the decision (one linear model).
+    """Without the trees and the neighbour, coef_ alone gives the decision.
 
     The trees stay out when asked to, when a class has fewer than 5
-    training motions and, by default, with fewer than 64 motions (3 classes
-    of 21).
+    training motions and with fewer than 64 motions (3 classes of 21).
     """
     X, y = _data(per_class=per_class, lengths=(40, 60))
     model = CopulaRecognizer(experts=experts).fit(X, y)
@@ -178,14 +177,15 @@ def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class
 
 
 def test_recognizer_defaults_grow_trees_from_64_motions_5_a_class():
-    """The defaults are all three experts; the trees join from 64 motions, 5 a class.
+    """The defaults are all four experts; the trees join from 64 motions, 5 a class.
 
     With 63 motions, or 68 of which one class has 4, the model is the
-    linear experts' (the same decisions as ``experts=("ridge",
-    "template")``); with 64 motions, or 69 of which one class has 5, 200
-    trees join the pool.
+    linear experts' with the neighbour among them (the same decisions as
+    ``experts=("ridge", "template", "neighbour")``); with 64 motions, or 69
+    of which one class has 5, 200 trees join the pool and the neighbour
+    stays out.
     """
-    assert DEFAULT_EXPERTS == EXPERTS == ("ridge", "template", "trees")
+    assert DEFAULT_EXPERTS == EXPERTS == ("ridge", "template", "neighbour", "trees")
     assert CopulaRecognizer().experts == EXPERTS
     assert (TREES_MIN_MOTIONS, TREES_MIN_PER_CLASS) == (64, 5)
     X, y = _data(n_classes=5, per_class=16, lengths=(30, 40))
@@ -196,13 +196,16 @@ def test_recognizer_defaults_grow_trees_from_64_motions_5_a_class():
         assert len(keep) == n
         model = CopulaRecognizer().fit([X[i] for i in keep], y[keep])
         assert set(model.pool_weights_) == {"linear", "trees"}
+        assert set(model.temperatures_) == {"ridge", "template"}
         assert len(model.pipeline_[-1].trees_.estimators_) == N_TREES == 200
     for n, keep in stays_out.items():
         assert len(keep) == n
         X_, y_ = [X[i] for i in keep], y[keep]
         gated = CopulaRecognizer().fit(X_, y_)
         assert gated.pool_weights_ == {"linear": 1.0}
-        linear = CopulaRecognizer(experts=("ridge", "template")).fit(X_, y_)
+        assert set(gated.temperatures_) == {"ridge", "template", "neighbour"}
+        linear = CopulaRecognizer(experts=("ridge", "template", "neighbour"))
+        linear.fit(X_, y_)
         assert np.array_equal(gated.decision_function(X), linear.decision_function(X))
 
 

@@ -8,6 +8,7 @@ from scipy.special import log_softmax
 from sklearn.base import BaseEstimator, ClassifierMixin
 
 from ..templates import leave_one_out_factor, weighted_templates
+from ._neighbour import neighbour_distances, neighbour_weights
 from ._ridge import DEFAULT_ALPHAS, loo_ridge
 
 __all__ = [
@@ -22,9 +23,10 @@ __all__ = [
 ]
 
 #: The experts that judge the view features, pooled.
-EXPERTS = ("ridge", "template", "trees")
-#: The default experts: all three (the trees join only with enough motions,
-#: :data:`TREES_MIN_PER_CLASS` and :data:`TREES_MIN_MOTIONS`).
+EXPERTS = ("ridge", "template", "neighbour", "trees")
+#: The default experts: all four. The trees join only with enough motions
+#: (:data:`TREES_MIN_PER_CLASS` and :data:`TREES_MIN_MOTIONS`), the
+#: neighbour beside another linear expert only where the trees do not.
 DEFAULT_EXPERTS = EXPERTS
 #: The trees expert: extremely randomised trees with QUANT's settings (a
 #: tenth of the features tried at every split, entropy), bootstrap samples
@@ -40,7 +42,7 @@ TREE_MAX_FEATURES = 0.1
 #: Training motions the trees expert needs to join the pool beside a linear
 #: expert: every class at least ``TREES_MIN_PER_CLASS``, and at least
 #: ``TREES_MIN_MOTIONS`` in all; below, the model is the linear experts'
-#: alone. Both thresholds were chosen on the development panel's learning
+#: alone, the neighbour expert among them. Both thresholds were chosen on the development panel's learning
 #: curve and 1/10 protocol (``docs/recognizer.md``).
 TREES_MIN_PER_CLASS = 5
 TREES_MIN_MOTIONS = 64
@@ -173,6 +175,31 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         )
         return templates, loo
 
+    def _neighbour(self, F, y, held):
+        """Fit the neighbour expert; its held-out distances (self excluded)."""
+        G = (F - self.mean_) * self.weights_
+        self.neighbour_weights_ = self.weights_ * neighbour_weights(G, self.view_slices)
+        order = np.argsort(y, kind="stable")
+        self.neighbour_table_ = (F[order] - self.mean_) * self.neighbour_weights_
+        self.neighbour_starts_ = np.searchsorted(y[order], np.arange(self.n_classes_))
+        loo = np.empty((len(y), self.n_classes_))
+        loo[order] = neighbour_distances(
+            self.neighbour_table_,
+            self.neighbour_table_,
+            self.neighbour_starts_,
+            exclude_self=True,
+        )
+        if held.sum() >= 2:
+            t = _fit_temperature(-loo[held], y[held])
+        else:  # one motion per class: the typical distance between them
+            d = neighbour_distances(
+                self.neighbour_table_, self.neighbour_table_, self.neighbour_starts_
+            )
+            gap = np.median(d[np.triu_indices(self.n_classes_, 1)])
+            t = float(gap) if gap > 0 else 1.0
+        self.temperatures_["neighbour"] = t
+        return loo
+
     def fit(self, F, y):
         y = np.asarray(y)
         self.n_classes_ = int(y.max()) + 1
@@ -204,11 +231,18 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
                 t = float(gap) if gap > 0 else 1.0
             self.temperatures_["template"] = t
             loo_parts.append(-loo / t)
+        counts = np.bincount(y, minlength=self.n_classes_)
+        enough = counts.min() >= TREES_MIN_PER_CLASS and len(y) >= TREES_MIN_MOTIONS
+        # The neighbour where the trees do not join (and with a held-out
+        # decision to calibrate it on), or alone among the linear experts.
+        if "neighbour" in self.experts and (
+            not loo_parts or (held.sum() >= 2 and not enough)
+        ):
+            loo = self._neighbour(F, y, held)
+            loo_parts.append(-loo / self.temperatures_["neighbour"])
         self.held_out_ = held
         linear = sum(loo_parts) / len(loo_parts) if loo_parts else 0.0
         self.pool_weights_ = {"linear": 1.0} if loo_parts else {}
-        counts = np.bincount(y, minlength=self.n_classes_)
-        enough = counts.min() >= TREES_MIN_PER_CLASS and len(y) >= TREES_MIN_MOTIONS
         if "trees" in self.experts and (not loo_parts or enough):
             loo_trees = self._trees(F, y)
             parts = {"linear": linear} if loo_parts else {}
@@ -279,12 +313,13 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
             self.intercept_ = np.zeros(self.n_classes_)
 
     def _linear_decision(self, F):
-        """The ridge and template experts' pooled decision (before weighting).
+        """The linear experts' pooled decision (before weighting).
 
         Row by row: every product is an ``einsum`` (a sum over the features
         of one row at a time), not a matrix product, whose rounding depends
-        on the number of rows; so a motion's decision is the one it has
-        alone, bit for bit, in a batch of any size.
+        on the number of rows, and every neighbour distance is one pair's;
+        so a motion's decision is the one it has alone, bit for bit, in a
+        batch of any size.
         """
         parts = []
         if "ridge" in self.temperatures_:
@@ -300,6 +335,12 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
             )
             distances = np.maximum(distances, 0.0)
             parts.append(-distances / self.temperatures_["template"])
+        if "neighbour" in self.temperatures_:
+            A = (F - self.mean_) * self.neighbour_weights_
+            distances = neighbour_distances(
+                A, self.neighbour_table_, self.neighbour_starts_
+            )
+            parts.append(-distances / self.temperatures_["neighbour"])
         return sum(parts) / len(parts)
 
     def decision_function(self, F):
