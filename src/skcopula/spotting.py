@@ -16,7 +16,8 @@ method is a multi-scale window search:
    activity gate, ``activity_rate``: idle time is little motion). Its score
    is the margin to rejection, ``1 - unknown_score``, and with an idle class
    at most its margin to the idle class (``idle_margin``: the idle class's
-   unknown score minus its own), or the largest class probability when the
+   unknown score minus its own; a window without a positive margin to the
+   idle class is no candidate), or the largest class probability when the
    classifier cannot reject.
 2. *Non-maximum suppression.* Candidates are taken best first; a candidate
    that overlaps one already taken by more than ``max_overlap`` of the
@@ -211,7 +212,9 @@ class MotionSpotter(BaseEstimator):
         :meth:`fit`, a window's score is the smaller of its margin to
         rejection and its margin to the idle class (the idle class's
         unknown score minus that of the window's class, in the same unit):
-        a window nearly as close to idle as to its class scores low.
+        a window nearly as close to idle as to its class scores low, and
+        one at least as close to idle as to its class (a margin <= 0) is
+        no candidate.
 
     Attributes
     ----------
@@ -587,10 +590,14 @@ class MotionSpotter(BaseEstimator):
                 ratio, nearest = self._open_set._unknown_matrix(W)
                 unknown = ratio[np.arange(len(W)), nearest]
                 score = 1.0 - unknown
+                accepted = unknown <= 1.0
                 if self._idle_index is not None:
-                    # Margin to the idle class too, in the same unit.
-                    score = np.minimum(score, ratio[:, self._idle_index] - unknown)
-                return nearest, score, unknown <= 1.0
+                    # Margin to the idle class too, in the same unit; a window
+                    # at least as close to idle as to its class is no motion.
+                    to_idle = ratio[:, self._idle_index] - unknown
+                    score = np.minimum(score, to_idle)
+                    accepted &= to_idle > 0
+                return nearest, score, accepted
             proba = np.asarray(self.classifier_.predict_proba(W))
         nearest = proba.argmax(axis=1)
         return nearest, proba[np.arange(len(proba)), nearest], np.ones(len(W), bool)
