@@ -324,6 +324,58 @@ def test_spotter_idle_margin_is_the_smaller_margin(data):
         np.testing.assert_allclose(found["score"], expected, rtol=1e-9, atol=1e-12)
 
 
+def test_spotter_idle_margin_drops_windows_closer_to_idle(data):
+    """With the idle margin, a window at least as close to idle is no candidate.
+
+    Every window of every scale and hop is scored here from the documented
+    unknown score (as above): it is a candidate exactly when its nearest
+    class ``c`` is not idle, ``u_c <= 1``, its length suits ``c`` and, with
+    ``idle_margin``, ``u_idle - u_c > 0``. The stream has windows of the
+    last kind (so the rule is seen to act), and without ``idle_margin``
+    they are candidates.
+    """
+    from skcopula import CopulaTemplateClassifier, OpenSetClassifier
+
+    X, y, stream, _ = data
+    train_stream = make_stream(X, y, random_state=1)
+    idle = idle_windows(
+        train_stream.data, train_stream.events, [50, 60, 70], 30, random_state=0
+    )
+    open_set = OpenSetClassifier(CopulaTemplateClassifier(), reject_rate=0.1)
+    n = len(stream.data)
+    closer_to_idle = {}
+    for idle_margin in (True, False):
+        spotter = MotionSpotter(open_set, activity_rate=None, idle_margin=idle_margin)
+        spotter.fit(X, y, idle=idle)
+        model = spotter.classifier_
+        classes = model.classes_.tolist()
+        idle_column = classes.index(spotter.idle_label_)
+        expected, closer = set(), set()
+        for L, hop in zip(spotter.scales_.tolist(), spotter.hops_.tolist()):
+            starts = np.arange(0, n - L + 1, hop)
+            W = [stream.data[s : s + L] for s in starts]
+            S = model.estimator_.transform(W)
+            if model.threshold_rule_ == "location":
+                u = 1 + (S - model.thresholds_) / model.class_scales_
+            else:
+                o = model.score_offset_
+                u = (S - o) / (model.thresholds_ - o)
+            for s, row, c in zip(starts.tolist(), u, S.argmin(axis=1).tolist()):
+                label = classes[c]
+                lo, hi = spotter.duration_range_.get(label, (np.inf, -np.inf))
+                if c == idle_column or row[c] > 1 or not lo <= L <= hi:
+                    continue
+                if row[idle_column] - row[c] > 0:
+                    expected.add((s, s + L, label))
+                else:
+                    closer.add((s, s + L, label))
+        rows = spotter._candidates(stream.data, 0, 0, n)
+        found = {(s, e, str(lab)) for s, e, lab, _ in rows}
+        closer_to_idle[idle_margin] = closer
+        assert found == (expected if idle_margin else expected | closer)
+    assert closer_to_idle[True] and closer_to_idle[True] == closer_to_idle[False]
+
+
 @pytest.mark.parametrize(
     "params, match",
     [
