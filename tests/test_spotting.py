@@ -351,7 +351,9 @@ def test_spotter_idle_margin_drops_windows_closer_to_idle(data):
         classes = model.classes_.tolist()
         idle_column = classes.index(spotter.idle_label_)
         expected, closer = set(), set()
-        for L, hop in zip(spotter.scales_.tolist(), spotter.hops_.tolist()):
+        for L, hop in zip(
+            spotter.scales_.tolist(), spotter.hops_.tolist(), strict=True
+        ):
             starts = np.arange(0, n - L + 1, hop)
             W = [stream.data[s : s + L] for s in starts]
             S = model.estimator_.transform(W)
@@ -360,7 +362,9 @@ def test_spotter_idle_margin_drops_windows_closer_to_idle(data):
             else:
                 o = model.score_offset_
                 u = (S - o) / (model.thresholds_ - o)
-            for s, row, c in zip(starts.tolist(), u, S.argmin(axis=1).tolist()):
+            for s, row, c in zip(
+                starts.tolist(), u, S.argmin(axis=1).tolist(), strict=True
+            ):
                 label = classes[c]
                 lo, hi = spotter.duration_range_.get(label, (np.inf, -np.inf))
                 if c == idle_column or row[c] > 1 or not lo <= L <= hi:
