@@ -38,17 +38,21 @@ marginals (Sklar's theorem splits a distribution into both):
     three time scales, ``d`` of 1/64, 1/16 and 1/4 of the motion (how fast it
     moves, at several scales).
 
-Three experts judge the views, the third only with enough motions. The ridge expert gives every view its own
-ridge classifier (one-vs-rest targets, the penalty chosen from ``alphas``
-by the closed-form leave-one-out error, :func:`loo_ridge`) and sums their
-votes; the template expert compares a motion with one template per class,
-the mean of its training motions' features (the paper's eq. 9 carried over
-to the views). Both are calibrated on their leave-one-out decisions and
-pooled; that part is linear in the features, up to a term common to all
-classes (``coef_``, named by ``feature_names_out_``): a weighted sum of
-rank correlations and quantiles. The trees expert, extremely randomised
-trees on the same feature table (QUANT's settings), joining with at least
-64 training motions, 5 a class, is what grows with the number of training motions; its out-of-bag votes and the linear part's
+Four experts judge the views, the last two never together. The ridge
+expert gives every view its own ridge classifier (one-vs-rest targets, the
+penalty chosen from ``alphas`` by the closed-form leave-one-out error,
+:func:`loo_ridge`) and sums their votes; the template expert compares a
+motion with one template per class, the mean of its training motions'
+features (the paper's eq. 9 carried over to the views). Both are
+calibrated on their leave-one-out decisions and pooled; that part is
+linear in the features, up to a term common to all classes (``coef_``,
+named by ``feature_names_out_``): a weighted sum of rank correlations and
+quantiles. With few training motions (fewer than 64, or a class of fewer
+than 5) the neighbour expert joins that pool: the L1 distance to the
+nearest training motion of each class, calibrated on the distance to the
+nearest *other* motion. With more, the trees expert, extremely randomised
+trees on the same feature table (QUANT's settings), is what grows with the
+number of training motions; its out-of-bag votes and the linear part's
 leave-one-out decisions weigh the two in the pool (least held-out
 log-loss), and ``feature_importances_`` name the rank correlations and
 quantiles it rests on.

@@ -34,8 +34,9 @@ class CopulaRecognizer(
     frames (linear interpolation, after an optional low-pass filter) and
     described by the ``views``, each a piece of its copula or of its
     marginals (:data:`skcopula.recognizer.VIEW_TABLE`; the module
-    documentation describes each). Three experts judge the feature table
-    (``"ridge"``, ``"template"``, and ``"trees"`` with enough motions):
+    documentation describes each). Four experts judge the feature table
+    (``"ridge"``, ``"template"``, and either ``"neighbour"`` with few
+    motions or ``"trees"`` with enough):
 
     * ``"ridge"``: every view trains a ridge classifier whose penalty is
       chosen among ``alphas`` by its closed-form leave-one-out error
@@ -43,6 +44,14 @@ class CopulaRecognizer(
     * ``"template"``: one template per class, the mean of its training
       motions' features (every view weighted to the same mean squared norm),
       and minus the squared distance to it, as the paper's nearest template.
+    * ``"neighbour"``: minus the L1 (cityblock) distance to the nearest
+      training motion of each class, on the same weighted features with
+      every view scaled again to the same mean L1 norm. With a couple of
+      motions a class a mean and a ridge vote rest on a few points; the
+      nearest motion keeps each one's shape. Beside another linear expert
+      it joins exactly where the trees do not (fewer than 64 training
+      motions, or a class of fewer than 5), and not with one motion a
+      class (no held-out decision to calibrate it on).
     * ``"trees"``: extremely randomised trees on the whole feature table
       (QUANT's settings, bootstrap samples), the logarithm of their vote
       shares; its capacity grows with the number of training motions, where
@@ -79,12 +88,15 @@ class CopulaRecognizer(
         The views, distinct names of
         :data:`~skcopula.recognizer.VIEW_TABLE` (the six defaults, and any
         view added to the table).
-    experts : tuple of str, default=("ridge", "template", "trees")
-        The experts pooled, distinct names among ``"ridge"``,
-        ``"template"`` and ``"trees"``. Without ``"trees"``, or with fewer
-        than 64 training motions or a class of fewer than 5 beside a
-        linear expert,
-        the decision is one linear model of the features (``coef_``).
+    experts : tuple of str, default=("ridge", "template", "neighbour", \
+"trees")
+        The experts that may be pooled, distinct names among ``"ridge"``,
+        ``"template"``, ``"neighbour"`` and ``"trees"``; beside another
+        linear expert the trees join only with at least 64 training
+        motions and 5 a class, the neighbour only below. Without the trees
+        and the neighbour in the pool (``temperatures_`` and
+        ``pool_weights_`` say who is), the decision is one linear model of
+        the features (``coef_``).
     alphas : sequence of float, default=13 values from 1e-2 to 1e4
         Ridge penalties; each view keeps the one with the least
         leave-one-out error.
@@ -128,20 +140,24 @@ class CopulaRecognizer(
     alpha_ : list of float
         The penalty chosen for each view (empty without the ridge expert).
     temperatures_ : dict
-        Temperature of each linear expert (ridge, template), fitted on its
-        leave-one-out decisions.
+        Temperature of each linear expert in the pool (``"ridge"``,
+        ``"template"``, ``"neighbour"``), fitted on its leave-one-out
+        decisions.
     pool_weights_ : dict
         Weight of the linear part (``"linear"``) and of the trees' log-votes
         (``"trees"``) in the decision, fitted on their held-out decisions.
     coef_ : ndarray of shape (n_classes, n_features_out)
-        The linear part of the decision as one linear model of the features,
-        its pool weight included: ``features @ coef_.T + intercept_ +
-        pool_weights_["trees"] * log(votes)`` (``votes`` the trees' vote
-        shares, floored at half a tree's vote) differs from
-        ``decision_function`` only by a term that is the same for every
-        class; without the trees expert ``coef_`` alone gives the same
-        predictions and probabilities. Large entries name the rank
-        correlations and quantiles a class rests on.
+        The ridge and template experts' part of the decision as one linear
+        model of the features, its pool weight included: ``features @
+        coef_.T + intercept_ + pool_weights_["trees"] * log(votes)``
+        (``votes`` the trees' vote shares, floored at half a tree's vote)
+        differs from ``decision_function`` only by a term that is the same
+        for every class; with the neighbour in the pool instead of the
+        trees, its distances divided by ``temperatures_["neighbour"]`` and
+        by the number of linear experts are subtracted, and without either
+        ``coef_`` alone gives the same predictions and probabilities.
+        Large entries name the rank correlations and quantiles a class
+        rests on.
     intercept_ : ndarray of shape (n_classes,)
     feature_importances_ : ndarray of shape (n_features_out,)
         The trees' impurity-based importance of every feature (named by
@@ -172,8 +188,9 @@ class CopulaRecognizer(
 
     One training motion per class: no motion has a held-out decision, so
     the ridge temperature is 1 (its targets are +-1), the template
-    temperature is the median squared distance between templates, and the
-    trees do not join (fewer than 5 motions per class).
+    temperature is the median squared distance between templates, and
+    neither the trees (fewer than 5 motions per class) nor the neighbour
+    (nothing to calibrate it on) join beside them.
 
     The features are computed in batches of at most 512 motions and about
     16 MiB of working memory. ``predict``, ``decision_function``,
