@@ -165,7 +165,8 @@ def _peer(label):
     return lambda: AeonOnMotions(peer, length)
 
 
-#: The recogniser without its trees expert (its defaults before the trees).
+#: The recogniser without its neighbour and trees experts (its defaults
+#: before either).
 LINEAR_EXPERTS = ("ridge", "template")
 
 METHODS = {
@@ -703,9 +704,12 @@ ABLATION = {
         f"without {view}": {"views": tuple(v for v in VIEWS if v != view)}
         for view in VIEWS
     },
-    "without trees": {"experts": LINEAR_EXPERTS},
+    "without neighbour": {"experts": ("ridge", "template", "trees")},
+    "without trees": {"experts": ("ridge", "template", "neighbour")},
+    "ridge and template only": {"experts": LINEAR_EXPERTS},
     "ridge expert only": {"experts": ("ridge",)},
     "template expert only": {"experts": ("template",)},
+    "neighbour expert only": {"experts": ("neighbour",)},
     "n_points=32": {"n_points": 32},
     "n_points=128": {"n_points": 128},
     "low-pass cutoff=0.3": {"cutoff": 0.3},
