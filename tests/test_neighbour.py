@@ -133,3 +133,25 @@ def test_neighbour_joins_only_where_the_trees_do_not():
     assert set(model.pool_weights_) == {"linear", "trees"}
     assert "neighbour" not in model.temperatures_
     assert not hasattr(model.pipeline_[-1], "neighbour_table_")
+
+
+def test_held_out_unknown_distances_of_other_motions_refit_the_neighbour():
+    """Other motions of the same classes and number: a copy is fitted on them.
+
+    With the neighbour alone (no templates to compare), the motions it
+    keeps tell the model's own training motions from others.
+    """
+    X, y = _motions(per_class=4)
+    X_other, _ = _motions(per_class=4, seed=5)
+    model = CopulaRecognizer(experts=("neighbour",)).fit(X, y)
+    fresh = CopulaRecognizer(experts=("neighbour",)).fit(X_other, y)
+    np.testing.assert_array_equal(
+        model.leave_one_out_unknown_distances(X_other, y),
+        fresh.leave_one_out_unknown_distances(X_other, y),
+    )
+    np.testing.assert_array_equal(
+        model.leave_one_out_unknown_distances(X, y),
+        CopulaRecognizer(experts=("neighbour",))
+        .fit(X, y)
+        .leave_one_out_unknown_distances(X, y),
+    )

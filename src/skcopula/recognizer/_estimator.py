@@ -530,16 +530,22 @@ class CopulaRecognizer(
         """Whether this model was fitted on the motions of features ``F``, ``y``.
 
         Their number, the classes and (with the template expert) the class
-        templates must agree.
+        templates must agree, and (with the neighbour in the pool) the
+        training motions it keeps.
         """
         vote = self.pipeline_[-1]
         if len(y) != vote.loo_decision_.shape[0]:
             return False
         if not np.array_equal(np.unique(y), self.classes_):
             return False
+        y_index = np.searchsorted(self.classes_, y)
+        if hasattr(vote, "neighbour_table_"):
+            order = np.argsort(y_index, kind="stable")
+            table = (F[order] - vote.mean_) * vote.neighbour_weights_
+            if not np.allclose(table, vote.neighbour_table_, rtol=1e-7, atol=1e-9):
+                return False
         if not hasattr(vote, "templates_"):
             return True
-        y_index = np.searchsorted(self.classes_, y)
         G = (F - vote.mean_) * vote.weights_
         means = weighted_templates(G, y_index, len(vote.templates_))
         return bool(np.allclose(means, vote.templates_, rtol=1e-7, atol=1e-9))
