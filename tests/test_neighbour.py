@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from _decisions import assert_same_but_for_a_common_term
 from scipy.spatial.distance import cityblock
 
 from skcopula.recognizer import CopulaRecognizer, _PooledVote
@@ -100,11 +101,7 @@ def test_recognizer_decision_is_coef_plus_the_neighbour_part():
     linear = F @ model.coef_.T + model.intercept_
     linear -= nearest / model.temperatures_["neighbour"] / 3
     decision = model.decision_function(X_test)
-    np.testing.assert_allclose(
-        linear - linear.mean(axis=1, keepdims=True),
-        decision - decision.mean(axis=1, keepdims=True),
-        atol=1e-8 * np.abs(decision).max(),
-    )
+    assert_same_but_for_a_common_term(linear, decision)
 
 
 def test_neighbour_held_out_decision_leaves_the_motion_out():

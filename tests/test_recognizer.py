@@ -5,6 +5,7 @@ import pickle
 import numpy as np
 import pandas as pd
 import pytest
+from _decisions import assert_same_but_for_a_common_term
 from sklearn.base import clone
 from sklearn.exceptions import NotFittedError
 from sklearn.linear_model import Ridge, RidgeCV
@@ -138,11 +139,7 @@ def test_recognizer_coef_reproduces_decision(fitted_with_trees):
     floor = 0.5 / len(vote.trees_.estimators_)
     linear += model.pool_weights_["trees"] * np.log(np.maximum(votes, floor))
     decision = model.decision_function(X)
-    np.testing.assert_allclose(
-        linear - linear.mean(axis=1, keepdims=True),
-        decision - decision.mean(axis=1, keepdims=True),
-        atol=1e-8 * np.abs(decision).max(),
-    )
+    assert_same_but_for_a_common_term(linear, decision)
     assert len(model.alpha_) == len(model.view_slices_) == len(VIEWS)
     assert all(a in model.alphas for a in model.alpha_)
 
@@ -169,11 +166,7 @@ def test_recognizer_linear_experts_coef_is_the_whole_decision(experts, per_class
     features = model.pipeline_[:-1].transform(X)
     linear = features @ model.coef_.T + model.intercept_
     decision = model.decision_function(X)
-    np.testing.assert_allclose(
-        linear - linear.mean(axis=1, keepdims=True),
-        decision - decision.mean(axis=1, keepdims=True),
-        atol=1e-8 * np.abs(decision).max(),
-    )
+    assert_same_but_for_a_common_term(linear, decision)
 
 
 def test_recognizer_defaults_grow_trees_from_64_motions_5_a_class():
