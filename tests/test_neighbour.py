@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from _decisions import assert_same_but_for_a_common_term
 from scipy.spatial.distance import cityblock
 
 from skcopula.recognizer import CopulaRecognizer, _PooledVote
@@ -100,11 +101,7 @@ def test_recognizer_decision_is_coef_plus_the_neighbour_part():
     linear = F @ model.coef_.T + model.intercept_
     linear -= nearest / model.temperatures_["neighbour"] / 3
     decision = model.decision_function(X_test)
-    np.testing.assert_allclose(
-        linear - linear.mean(axis=1, keepdims=True),
-        decision - decision.mean(axis=1, keepdims=True),
-        atol=1e-8 * np.abs(decision).max(),
-    )
+    assert_same_but_for_a_common_term(linear, decision)
 
 
 def test_neighbour_held_out_decision_leaves_the_motion_out():
@@ -133,3 +130,25 @@ def test_neighbour_joins_only_where_the_trees_do_not():
     assert set(model.pool_weights_) == {"linear", "trees"}
     assert "neighbour" not in model.temperatures_
     assert not hasattr(model.pipeline_[-1], "neighbour_table_")
+
+
+def test_held_out_unknown_distances_of_other_motions_refit_the_neighbour():
+    """Other motions of the same classes and number: a copy is fitted on them.
+
+    With the neighbour alone (no templates to compare), the motions it
+    keeps tell the model's own training motions from others.
+    """
+    X, y = _motions(per_class=4)
+    X_other, _ = _motions(per_class=4, seed=5)
+    model = CopulaRecognizer(experts=("neighbour",)).fit(X, y)
+    fresh = CopulaRecognizer(experts=("neighbour",)).fit(X_other, y)
+    np.testing.assert_array_equal(
+        model.leave_one_out_unknown_distances(X_other, y),
+        fresh.leave_one_out_unknown_distances(X_other, y),
+    )
+    np.testing.assert_array_equal(
+        model.leave_one_out_unknown_distances(X, y),
+        CopulaRecognizer(experts=("neighbour",))
+        .fit(X, y)
+        .leave_one_out_unknown_distances(X, y),
+    )
