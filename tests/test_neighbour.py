@@ -119,7 +119,7 @@ def test_neighbour_held_out_decision_leaves_the_motion_out():
 
 
 def test_neighbour_joins_only_where_the_trees_do_not():
-    """Beside other linear experts: not with one motion a class, not with the trees."""
+    """Beside other linear experts: not with one motion a class, nor with the trees."""
     X, y = _motions(per_class=1)
     assert "neighbour" not in CopulaRecognizer().fit(X, y).temperatures_
     alone = CopulaRecognizer(experts=("neighbour",)).fit(X, y)
@@ -130,6 +130,9 @@ def test_neighbour_joins_only_where_the_trees_do_not():
     assert set(model.pool_weights_) == {"linear", "trees"}
     assert "neighbour" not in model.temperatures_
     assert not hasattr(model.pipeline_[-1], "neighbour_table_")
+    # Without the trees among the experts, the neighbour joins instead.
+    asked = CopulaRecognizer(experts=("ridge", "template", "neighbour")).fit(X, y)
+    assert set(asked.temperatures_) == {"ridge", "template", "neighbour"}
 
 
 def test_held_out_unknown_distances_of_other_motions_refit_the_neighbour():

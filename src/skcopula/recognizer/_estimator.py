@@ -50,8 +50,9 @@ class CopulaRecognizer(
       motions a class a mean and a ridge vote rest on a few points; the
       nearest motion keeps each one's shape. Beside another linear expert
       it joins exactly where the trees do not (fewer than 64 training
-      motions, or a class of fewer than 5), and not with one motion a
-      class (no held-out decision to calibrate it on).
+      motions, a class of fewer than 5, or ``"trees"`` not among the
+      experts), and not with one motion a class (no held-out decision to
+      calibrate it on).
     * ``"trees"``: extremely randomised trees on the whole feature table
       (QUANT's settings, bootstrap samples), the logarithm of their vote
       shares; its capacity grows with the number of training motions, where
@@ -93,8 +94,9 @@ class CopulaRecognizer(
         The experts that may be pooled, distinct names among ``"ridge"``,
         ``"template"``, ``"neighbour"`` and ``"trees"``; beside another
         linear expert the trees join only with at least 64 training
-        motions and 5 a class, the neighbour only below. Without the trees
-        and the neighbour in the pool (``temperatures_`` and
+        motions and 5 a class, the neighbour wherever the trees do not
+        (always without ``"trees"``), except with one motion a class.
+        Without the trees and the neighbour in the pool (``temperatures_`` and
         ``pool_weights_`` say who is), the decision is one linear model of
         the features (``coef_``).
     alphas : sequence of float, default=13 values from 1e-2 to 1e4

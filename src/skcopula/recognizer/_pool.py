@@ -26,7 +26,8 @@ __all__ = [
 EXPERTS = ("ridge", "template", "neighbour", "trees")
 #: The default experts: all four. The trees join only with enough motions
 #: (:data:`TREES_MIN_PER_CLASS` and :data:`TREES_MIN_MOTIONS`), the
-#: neighbour beside another linear expert only where the trees do not.
+#: neighbour beside another linear expert only where the trees do not
+#: (too few motions for them, or ``"trees"`` not among the experts).
 DEFAULT_EXPERTS = EXPERTS
 #: The trees expert: extremely randomised trees with QUANT's settings (a
 #: tenth of the features tried at every split, entropy), bootstrap samples
@@ -233,10 +234,12 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
             loo_parts.append(-loo / t)
         counts = np.bincount(y, minlength=self.n_classes_)
         enough = counts.min() >= TREES_MIN_PER_CLASS and len(y) >= TREES_MIN_MOTIONS
-        # The neighbour where the trees do not join (and with a held-out
-        # decision to calibrate it on), or alone among the linear experts.
+        # The neighbour where the trees do not join (too few motions, or
+        # not among the experts) and with a held-out decision to calibrate
+        # it on; or alone among the linear experts.
+        trees_join = enough and "trees" in self.experts
         if "neighbour" in self.experts and (
-            not loo_parts or (held.sum() >= 2 and not enough)
+            not loo_parts or (held.sum() >= 2 and not trees_join)
         ):
             loo = self._neighbour(F, y, held)
             loo_parts.append(-loo / self.temperatures_["neighbour"])
