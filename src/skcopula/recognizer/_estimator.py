@@ -60,11 +60,15 @@ class CopulaRecognizer(
       then 40 000 divided by their number (at least 32), so that the fit's
       cost stops growing with the motions. Beside a linear expert it joins
       only with at least 64 training motions and 5 in every class; below,
-      the model is the linear experts' alone (its cost and gain:
-      ``docs/recognizer.md``).
+      the model is that of the ridge, template and neighbour experts (its
+      cost and gain: ``docs/recognizer.md``).
 
-    Each linear expert's decision is divided by a temperature fitted on its
-    own leave-one-out decisions of the training motions, and their mean (a
+    The ridge, template and neighbour experts are pooled first, as the
+    *linear part* (the name of the part, though the neighbour's distance
+    is not linear in the features):
+
+    each one's decision is divided by a temperature fitted on its own
+    leave-one-out decisions of the training motions, and their mean (a
     log-linear pool) is the linear part: an expert that held out badly gets
     a large temperature and little say. The linear part and the trees'
     votes are then summed with the weights of least log-loss on the
