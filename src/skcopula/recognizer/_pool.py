@@ -193,10 +193,9 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
         if held.sum() >= 2:
             t = _fit_temperature(-loo[held], y[held])
         else:  # one motion per class: the typical distance between them
-            d = neighbour_distances(
-                self.neighbour_table_, self.neighbour_table_, self.neighbour_starts_
-            )
-            gap = np.median(d[np.triu_indices(self.n_classes_, 1)])
+            # (row i of the sorted held-out distances is class i's motion;
+            # off the diagonal, its distances to the other classes')
+            gap = np.median(loo[order][np.triu_indices(self.n_classes_, 1)])
             t = float(gap) if gap > 0 else 1.0
         self.temperatures_["neighbour"] = t
         return loo
