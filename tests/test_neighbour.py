@@ -125,6 +125,12 @@ def test_neighbour_joins_only_where_the_trees_do_not():
     alone = CopulaRecognizer(experts=("neighbour",)).fit(X, y)
     assert set(alone.temperatures_) == {"neighbour"}
     assert np.array_equal(alone.predict(X), y)
+    # No held-out decision: the temperature is the median distance between
+    # the classes' motions.
+    vote = alone.pipeline_[-1]
+    table = vote.neighbour_table_
+    pairs = [cityblock(table[i], table[j]) for i in range(3) for j in range(i + 1, 3)]
+    assert alone.temperatures_["neighbour"] == pytest.approx(np.median(pairs))
     X, y = _motions(per_class=22)  # 66 motions, 22 a class: the trees join
     model = CopulaRecognizer().fit(X, y)
     assert set(model.pool_weights_) == {"linear", "trees"}
