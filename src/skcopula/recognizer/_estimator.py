@@ -64,12 +64,10 @@ class CopulaRecognizer(
       cost and gain: ``docs/recognizer.md``).
 
     The ridge, template and neighbour experts are pooled first, as the
-    *linear part* (the name of the part, though the neighbour's distance
-    is not linear in the features):
-
-    each one's decision is divided by a temperature fitted on its own
-    leave-one-out decisions of the training motions, and their mean (a
-    log-linear pool) is the linear part: an expert that held out badly gets
+    *linear part* (so named though the neighbour's distance is not linear
+    in the features): each one's decision is divided by a temperature
+    fitted on its own leave-one-out decisions of the training motions, and
+    their mean (a log-linear pool) is the linear part: an expert that held out badly gets
     a large temperature and little say. The linear part and the trees'
     votes are then summed with the weights of least log-loss on the
     held-out decisions (the linear part's leave-one-out, the trees'

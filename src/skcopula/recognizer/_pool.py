@@ -43,8 +43,9 @@ TREE_MAX_FEATURES = 0.1
 #: Training motions the trees expert needs to join the pool beside a linear
 #: expert: every class at least ``TREES_MIN_PER_CLASS``, and at least
 #: ``TREES_MIN_MOTIONS`` in all; below, the model is the linear experts'
-#: alone, the neighbour expert among them. Both thresholds were chosen on the development panel's learning
-#: curve and 1/10 protocol (``docs/recognizer.md``).
+#: alone, the neighbour expert among them. Both thresholds were chosen on
+#: the development panel's learning curve and 1/10 protocol
+#: (``docs/recognizer.md``).
 TREES_MIN_PER_CLASS = 5
 TREES_MIN_MOTIONS = 64
 
