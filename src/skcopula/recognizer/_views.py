@@ -8,10 +8,10 @@ m)``, their count for ``m`` channels (known before any feature is computed,
 to refuse a table that cannot fit in memory). ``views`` is the fitted
 transformer (its ``n_points``, ``serial_points_``, ``serial_lags_``,
 ``dependence_``, ``lagged_`` and ``copula_image_``). A fourth, optional,
-``groups(views, m)`` gives the columns that are divided by their spread in training, one row of
-column indices (within the view) per group: every quantile of a channel
-shares its channel's spread; a view without groups (rank correlations,
-already on one scale) is left as it is.
+``groups(views, m)`` gives the columns that are divided by their spread
+in training, one row of column indices (within the view) per group:
+every quantile of a channel shares its channel's spread; a view without
+groups (rank correlations, already on one scale) is left as it is.
 """
 
 from collections.abc import Callable
