@@ -396,6 +396,9 @@ def test_spotter_idle_margin_drops_windows_closer_to_idle(data):
         ({"agreement": -0.5}, "agreement must be"),
         ({"agreement": float("nan")}, "agreement must be"),
         ({"idle_margin": "yes"}, "idle_margin must be"),
+        ({"train_shift": 0}, "train_shift must be"),
+        ({"train_shift": 1.5}, "train_shift must be"),
+        ({"train_shift": "half"}, "train_shift must be"),
     ],
 )
 def test_spotter_rejects_bad_parameters(data, params, match):
@@ -437,3 +440,132 @@ def test_spotter_integer_labels_with_idle(data):
     assert spotter.classifier_.classes_.tolist() == [-1, 0, 1, 2]
     labels = set(spotter.find_events(stream.data)["label"].tolist())
     assert labels <= {0, 1, 2}
+
+
+def _held(m, d):
+    """``m`` delayed and advanced by ``d`` frames, its end frames held (by hand)."""
+    m = np.asarray(m, dtype=np.float64)
+    later = np.vstack([m[:1]] * d + [m[: len(m) - d]])
+    earlier = np.vstack([m[d:]] + [m[-1:]] * d)
+    return later, earlier
+
+
+class _KeepsTraining(ClassifierMixin, BaseEstimator):
+    """Keeps what it was fitted on; uniform probabilities."""
+
+    def fit(self, X, y):
+        self.X_ = [np.asarray(m) for m in X]
+        self.y_ = np.asarray(y)
+        self.classes_ = np.unique(y)
+        return self
+
+    def predict_proba(self, X):
+        return np.full((len(X), len(self.classes_)), 1.0 / len(self.classes_))
+
+
+def test_spotter_train_shift_trains_on_shifted_copies(data):
+    """train_shift: the motions, then each one's two copies, then the idle examples."""
+    X, y, _, _ = data
+    idle = [np.tile(m[-1], (60, 1)) for m in X[:4]]
+    spotter = MotionSpotter(_KeepsTraining(), train_shift=0.5, stride=0.2)
+    spotter.fit(X, y, idle=idle)
+    expected = [np.asarray(m) for m in X]
+    labels = list(y)
+    for m, label in zip(X, y, strict=True):
+        expected.extend(_held(m, int(0.5 * 0.2 * len(m))))
+        labels.extend([label, label])
+    expected += idle
+    labels += [spotter.idle_label_] * len(idle)
+    fitted = spotter.classifier_
+    assert len(fitted.X_) == len(expected)
+    for got, want in zip(fitted.X_, expected, strict=True):
+        np.testing.assert_array_equal(got, want)
+    assert fitted.y_.tolist() == labels
+    # No rejection to calibrate: the cut stays the classifier's own.
+    assert spotter.unknown_cut_ == 1.0
+    plain = MotionSpotter(_KeepsTraining()).fit(X, y, idle=idle)
+    assert len(plain.classifier_.X_) == len(X) + len(idle)
+    assert plain.unknown_cut_ == 1.0
+
+
+def test_spotter_train_shift_cut_from_motions_held_out_with_their_copies(data):
+    """unknown_cut_ is the quantile of scores of motions held out with their copies.
+
+    Recomputed here from the documented procedure: stratified folds of whole
+    motions (sklearn's StratifiedKFold, in order), the idle examples in turn;
+    every fold's motions and copies scored for their own class by the model
+    fitted on the other folds, with OpenSetClassifier's documented unknown
+    score; the ``1 - reject_rate`` quantile at Weibull's position. The
+    events' scores are then the margins ``unknown_cut_ - u_c`` (at most the
+    margin to idle).
+    """
+    from sklearn.model_selection import StratifiedKFold
+
+    from skcopula import CopulaTemplateClassifier, OpenSetClassifier
+
+    X, y, stream, _ = data
+    train_stream = make_stream(X, y, random_state=1)
+    idle = idle_windows(
+        train_stream.data, train_stream.events, [50, 60, 70], 30, random_state=0
+    )
+    open_set = OpenSetClassifier(CopulaTemplateClassifier(), reject_rate=0.1)
+    spotter = MotionSpotter(open_set, train_shift=0.5).fit(X, y, idle=idle)
+
+    def unknown(model, W):
+        S = model.estimator_.transform(W)
+        if model.threshold_rule_ == "location":
+            return S, 1 + (S - model.thresholds_) / model.class_scales_
+        o = model.score_offset_
+        return S, (S - o) / (model.thresholds_ - o)
+
+    copies = [_held(m, int(0.5 * 0.2 * len(m))) for m in X]
+    held = []
+    folds = list(StratifiedKFold(5).split(np.zeros(len(y)), y))
+    for f, (train, test) in enumerate(folds):
+        W = [X[i] for i in train] + [c for i in train for c in copies[i]]
+        labels = list(y[train]) + [y[i] for i in train for _ in range(2)]
+        W += [w for j, w in enumerate(idle) if j % 5 != f]
+        labels += [spotter.idle_label_] * (len(W) - len(labels))
+        model = clone(open_set).fit(W, np.array(labels))
+        V = [X[i] for i in test] + [c for i in test for c in copies[i]]
+        own = list(y[test]) + [y[i] for i in test for _ in range(2)]
+        u = unknown(model, V)[1]
+        held.extend(u[np.arange(len(V)), np.searchsorted(model.classes_, own)])
+    cut = np.quantile(held, 0.9, method="weibull")
+    np.testing.assert_allclose(spotter.unknown_cut_, cut, rtol=1e-12)
+    assert spotter.unknown_cut_ > 1.0  # the copies made the thresholds too tight
+
+    found = spotter.find_events(stream.data)
+    assert len(found) >= 3
+    W = [stream.data[s:e] for s, e in zip(found["start"], found["end"], strict=True)]
+    S, u = unknown(spotter.classifier_, W)
+    c = S.argmin(axis=1)
+    own = u[np.arange(len(c)), c]
+    idle_column = spotter.classifier_.classes_.tolist().index(spotter.idle_label_)
+    expected = np.minimum(cut - own, u[:, idle_column] - own)
+    assert (own <= cut).all()
+    np.testing.assert_allclose(found["score"], expected, rtol=1e-9, atol=1e-12)
+    # Without the idle margin the score is the margin to the cut alone.
+    spotter.set_params(idle_margin=False).fit(X, y, idle=idle)
+    found = spotter.find_events(stream.data)
+    W = [stream.data[s:e] for s, e in zip(found["start"], found["end"], strict=True)]
+    S, u = unknown(spotter.classifier_, W)
+    own = u[np.arange(len(W)), S.argmin(axis=1)]
+    np.testing.assert_allclose(found["score"], cut - own, rtol=1e-9, atol=1e-12)
+
+
+def test_spotter_train_shift_update_in_chunks_equals_find_events(data):
+    """With shifted copies too, online updates give the events of find_events."""
+    X, y, stream, _ = data
+    spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.02), train_shift=0.5)
+    spotter.fit(X, y)
+    offline = spotter.find_events(stream.data)
+    spotter.reset()
+    parts = [
+        spotter.update(stream.data[i : i + 37]) for i in range(0, len(stream.data), 37)
+    ]
+    parts.append(spotter.flush())
+    online = pd.concat(parts, ignore_index=True)
+    pd.testing.assert_frame_equal(
+        online.sort_values("start").reset_index(drop=True), offline
+    )

@@ -14,7 +14,9 @@ method is a multi-scale window search:
    ``duration_tolerance`` of the shortest and longest training motions of
    the class), and it moves as much as that class's motions do (the
    activity gate, ``activity_rate``: idle time is little motion). Its score
-   is the margin to rejection, ``1 - unknown_score``, and with an idle class
+   is the margin to rejection, ``unknown_cut_ - unknown_score`` (the cut is
+   1 unless the classifier trains on shifted copies of the motions,
+   ``train_shift``), and with an idle class
    at most its margin to the idle class (``idle_margin``: the idle class's
    unknown score minus its own; a window without a positive margin to the
    idle class is no candidate), or the largest class probability when the
@@ -46,6 +48,7 @@ import numpy as np
 import pandas as pd
 from numpy.lib.stride_tricks import sliding_window_view
 from sklearn.base import BaseEstimator, clone
+from sklearn.model_selection import StratifiedKFold
 from sklearn.utils import check_random_state
 from sklearn.utils.validation import check_is_fitted
 
@@ -145,11 +148,110 @@ def idle_windows(
     return out
 
 
+def _shifted(motion, shift):
+    """A motion delayed and advanced by ``shift`` frames, the ends held.
+
+    The frames shifted in before (after) the motion are its first (last)
+    frame held, the stillest neighbour: the nearest window the spotter
+    scores starts up to half a hop off a motion. No copy (an empty list)
+    unless ``0 < shift < len(motion)``.
+    """
+    m = np.asarray(motion, dtype=np.float64)
+    d = int(shift)
+    if not 0 < d < len(m):
+        return []
+    return [
+        np.concatenate([np.repeat(m[:1], d, axis=0), m[:-d]]),
+        np.concatenate([m[d:], np.repeat(m[-1:], d, axis=0)]),
+    ]
+
+
 def _finite_number(value):
     """A real, finite number (not a bool)."""
     return (
         isinstance(value, Real) and not isinstance(value, bool) and np.isfinite(value)
     )
+
+
+class _Training:
+    """What the spotter's classifier trains on: motions, shifted copies, idle.
+
+    :meth:`fit_set` is the whole training set. With copies of the motions
+    the classifier's own held-out scores see each left-out motion's copies,
+    so :meth:`calibrated_cut` sets the rejection's cut on scores held out
+    with their copies (folds of whole motions).
+    """
+
+    def __init__(self, spotter, motions, y, idle):
+        self.names = getattr(spotter, "feature_names_in_", None)
+        self.motions = [np.asarray(m, dtype=np.float64) for m in motions]
+        self.y = np.asarray(y)
+        self.idle = [np.asarray(m, dtype=np.float64) for m in idle]
+        self.idle_label = spotter.idle_label_
+        self.array = hasattr(motions, "ndim") and not idle
+        shift = spotter.train_shift
+        self.copies = [
+            [] if shift is None else _shifted(m, shift * spotter.stride * len(m))
+            for m in self.motions
+        ]
+        self.n_copies = sum(len(c) for c in self.copies)
+
+    def _set(self, rows, idle_rows):
+        X = [self.motions[i] for i in rows]
+        labels = self.y[rows].tolist()
+        for i in rows:
+            X.extend(self.copies[i])
+            labels.extend([self.y[i]] * len(self.copies[i]))
+        X.extend(self.idle[j] for j in idle_rows)
+        labels.extend([self.idle_label] * len(idle_rows))
+        # numpy picks the dtype: ints stay ints, strings widen to "idle".
+        labels = np.asarray(labels)
+        if self.names is not None:
+            X = [pd.DataFrame(m, columns=self.names) for m in X]
+        elif self.array and not self.n_copies:
+            X = np.asarray(X)
+        return X, labels
+
+    def fit_set(self):
+        return self._set(np.arange(len(self.motions)), np.arange(len(self.idle)))
+
+    def calibrated_cut(self, base, reject_rate, n_folds=5):
+        """The cut of the unknown score: a quantile of held-out scores.
+
+        The motions are split into ``min(n_folds, smallest class)``
+        stratified folds (in order, no shuffling), the idle examples in turn;
+        for every fold a clone of ``base`` is fitted on the other folds (the
+        motions with their copies) and scores the fold's motions and copies,
+        each for its own class. The cut is the ``1 - reject_rate`` quantile
+        (Weibull's position) of these unknown scores: about ``reject_rate``
+        of the windows of held-out motions score above it. 1 (the
+        classifier's own thresholds) with ``reject_rate`` 0 or fewer than
+        two motions in a class.
+        """
+        counts = np.unique(self.y, return_counts=True)[1]
+        k = int(min(n_folds, counts.min()))
+        if not reject_rate or k < 2:
+            return 1.0
+        idle_fold = np.arange(len(self.idle)) % k
+        held = []
+        folds = StratifiedKFold(k).split(np.zeros(len(self.y)), self.y)
+        for f, (train, test) in enumerate(folds):
+            model = clone(base).fit(*self._set(train, np.flatnonzero(idle_fold != f)))
+            X_test, y_test = self._set(test, [])
+            with warnings.catch_warnings():
+                warnings.filterwarnings(
+                    "ignore", message="X does not have valid feature names"
+                )
+                ratio = MotionSpotter._rejection_piece(model)._unknown_matrix(X_test)[0]
+            own = np.searchsorted(np.asarray(model.classes_), y_test)
+            held.append(ratio[np.arange(len(own)), own])
+        held = np.concatenate(held)
+        finite = np.isfinite(held)
+        if not finite.any():
+            return 1.0
+        # A score without bound (no class scale) counts as the largest.
+        held = np.where(finite, held, held[finite].max())
+        return float(np.quantile(held, 1.0 - reject_rate, method="weibull"))
 
 
 class MotionSpotter(BaseEstimator):
@@ -215,6 +317,19 @@ class MotionSpotter(BaseEstimator):
         a window nearly as close to idle as to its class scores low, and
         one at least as close to idle as to its class (a margin <= 0) is
         no candidate.
+    train_shift : float or None, default=None
+        With a number in (0, 1], the classifier also trains on two copies of
+        every training motion shifted by ``train_shift`` of a hop (``stride``
+        times the motion's length) either way, the frames shifted in being
+        the motion's first (last) frame held: the windows the spotter scores
+        start up to half a hop off a motion (0.5 is that misalignment). With
+        rejection, the classifier's thresholds were then set on held-out
+        scores that saw each left-out motion's copies, far too tight; the
+        spotter's cut on the unknown score, ``unknown_cut_``, is set instead
+        on motions held out with their copies (five folds of whole motions,
+        five more fits of the classifier). None trains on the motions alone.
+        Better on sets of fixed-length motions, worse on others (the user
+        guide's measurements), hence off by default.
 
     Attributes
     ----------
@@ -227,6 +342,15 @@ class MotionSpotter(BaseEstimator):
         Label of the frames outside every event in :meth:`predict_frames`.
     idle_label_ : int or str or None
         Label of the idle class in ``classifier_``, None without one.
+    unknown_cut_ : float
+        The largest unknown score of a candidate window (its score is the
+        margin ``unknown_cut_ - unknown``): 1, the classifier's own
+        thresholds, unless ``train_shift`` is set and the classifier
+        rejects; then the ``1 - reject_rate`` quantile (Weibull's position)
+        of the unknown scores, each for its own class, of the training
+        motions and their copies held out together in stratified folds
+        (``min(5, smallest class)`` of them, in order; the idle examples in
+        turn), each fold scored by the classifier fitted on the others.
     n_features_in_ : int
         Number of channels.
     feature_names_in_ : ndarray of str
@@ -313,6 +437,7 @@ class MotionSpotter(BaseEstimator):
         activity_segments=6,
         agreement=0.5,
         idle_margin=True,
+        train_shift=None,
     ):
         self.classifier = classifier
         self.scales = scales
@@ -324,6 +449,7 @@ class MotionSpotter(BaseEstimator):
         self.activity_segments = activity_segments
         self.agreement = agreement
         self.idle_margin = idle_margin
+        self.train_shift = train_shift
 
     # ------------------------------------------------------------------
     # fit
@@ -361,6 +487,11 @@ class MotionSpotter(BaseEstimator):
             raise ValueError(
                 f"idle_margin must be True or False; got {self.idle_margin!r}."
             )
+        t = self.train_shift
+        if t is not None and not (_finite_number(t) and 0 < t <= 1):
+            raise ValueError(
+                f"train_shift must be None or a fraction in (0, 1] of the hop; got {t!r}."
+            )
         k = self.activity_segments
         if not isinstance(k, Integral) or isinstance(k, bool) or k < 1:
             raise ValueError(f"activity_segments must be an integer >= 1; got {k!r}.")
@@ -396,23 +527,26 @@ class MotionSpotter(BaseEstimator):
             else self.classifier
         )
         self.min_length_ = int(lengths.min())
+        scales = np.unique(
+            np.maximum(2, np.round(np.quantile(lengths, q)).astype(np.intp))
+        )
+        self.scales_ = scales
+        self.hops_ = np.maximum(1, np.floor(self.stride * scales).astype(np.intp))
+        tol = 1.0 + self.duration_tolerance
+        self.duration_range_ = {
+            c: (lengths[y == c].min() / tol, lengths[y == c].max() * tol)
+            for c in classes.tolist()
+        }
         self._fit_activity(motions, y, classes)
-        X_fit, y_fit = list(motions), y
         self.idle_label_ = None
+        idle_motions = []
         if idle is not None:
-            idle_motions = validate_motions(self, idle, reset=False, name="idle")
+            idle_motions = list(validate_motions(self, idle, reset=False, name="idle"))
             self.idle_label_ = resolve_unknown_label("auto", classes)
             if isinstance(self.idle_label_, str):
                 self.idle_label_ = self.idle_label_.replace("unknown", "idle")
-            X_fit = X_fit + list(idle_motions)
-            # numpy picks the dtype: ints stay ints, strings widen to "idle".
-            y_fit = np.asarray(y.tolist() + [self.idle_label_] * len(idle_motions))
-        if hasattr(motions, "ndim"):
-            X_fit = np.asarray(X_fit) if idle is None else X_fit
-        names = getattr(self, "feature_names_in_", None)
-        if names is not None:
-            X_fit = [pd.DataFrame(np.asarray(m), columns=names) for m in X_fit]
-        self.classifier_ = clone(base).fit(X_fit, y_fit)
+        training = _Training(self, motions, y, idle_motions)
+        self.classifier_ = clone(base).fit(*training.fit_set())
         final = final_estimator(self.classifier_)
         self._open_set = self._rejection_piece(self.classifier_)
         if self._open_set is None and not hasattr(self.classifier_, "predict_proba"):
@@ -424,6 +558,11 @@ class MotionSpotter(BaseEstimator):
                 "OpenSetClassifier for rejection)."
             )
         self._classifier_classes = np.asarray(self.classifier_.classes_)
+        self.unknown_cut_ = 1.0
+        if training.n_copies and self._open_set is not None:
+            self.unknown_cut_ = training.calibrated_cut(
+                base, self._open_set.reject_rate
+            )
         self._idle_index = None
         if (
             self.idle_margin
@@ -436,16 +575,6 @@ class MotionSpotter(BaseEstimator):
         self.unknown_label_ = getattr(
             self.classifier_, "unknown_label_", resolve_unknown_label("auto", classes)
         )
-        scales = np.unique(
-            np.maximum(2, np.round(np.quantile(lengths, q)).astype(np.intp))
-        )
-        self.scales_ = scales
-        self.hops_ = np.maximum(1, np.floor(self.stride * scales).astype(np.intp))
-        tol = 1.0 + self.duration_tolerance
-        self.duration_range_ = {
-            c: (lengths[y == c].min() / tol, lengths[y == c].max() * tol)
-            for c in classes.tolist()
-        }
         self.delay_ = (
             int(np.median(lengths)) // 2 if self.delay is None else int(self.delay)
         )
@@ -473,11 +602,7 @@ class MotionSpotter(BaseEstimator):
         stats, crops = [], []
         for m in motions:
             m = np.asarray(m, dtype=np.float64)
-            d = int(self.stride / 2 * len(m))
-            views = [m]
-            if 0 < d < len(m):
-                views.append(np.concatenate([np.repeat(m[:1], d, axis=0), m[:-d]]))
-                views.append(np.concatenate([m[d:], np.repeat(m[-1:], d, axis=0)]))
+            views = [m, *_shifted(m, self.stride / 2 * len(m))]
             stats.append(self._activity(m[np.newaxis])[0])
             crops.append([self._activity(v[np.newaxis])[0] for v in views])
         stats = np.array(stats)
@@ -589,8 +714,8 @@ class MotionSpotter(BaseEstimator):
             if self._open_set is not None:
                 ratio, nearest = self._open_set._unknown_matrix(W)
                 unknown = ratio[np.arange(len(W)), nearest]
-                score = 1.0 - unknown
-                accepted = unknown <= 1.0
+                score = self.unknown_cut_ - unknown
+                accepted = unknown <= self.unknown_cut_
                 if self._idle_index is not None:
                     # Margin to the idle class too, in the same unit; a window
                     # at least as close to idle as to its class is no motion.
