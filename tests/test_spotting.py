@@ -569,3 +569,15 @@ def test_spotter_train_shift_update_in_chunks_equals_find_events(data):
     pd.testing.assert_frame_equal(
         online.sort_values("start").reset_index(drop=True), offline
     )
+
+
+def test_spotter_saved_before_train_shift_finds_the_same_events(data):
+    """A spotter pickled before ``unknown_cut_`` existed scores with the cut 1."""
+    import pickle
+
+    _, _, stream, spotter = data
+    state = pickle.loads(pickle.dumps(spotter))
+    del state.unknown_cut_
+    pd.testing.assert_frame_equal(
+        state.find_events(stream.data), spotter.find_events(stream.data)
+    )

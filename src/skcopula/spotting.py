@@ -714,8 +714,10 @@ class MotionSpotter(BaseEstimator):
             if self._open_set is not None:
                 ratio, nearest = self._open_set._unknown_matrix(W)
                 unknown = ratio[np.arange(len(W)), nearest]
-                score = self.unknown_cut_ - unknown
-                accepted = unknown <= self.unknown_cut_
+                # A spotter saved before train_shift has no cut: its own, 1.
+                cut = getattr(self, "unknown_cut_", 1.0)
+                score = cut - unknown
+                accepted = unknown <= cut
                 if self._idle_index is not None:
                     # Margin to the idle class too, in the same unit; a window
                     # at least as close to idle as to its class is no motion.
