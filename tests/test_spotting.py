@@ -47,22 +47,27 @@ def test_spotter_finds_the_motions_of_a_stream(data):
     assert event_scores(stream.events, found)[2] >= 0.8
 
 
-def test_spotter_update_in_chunks_equals_find_events(data):
-    """Frames fed online in uneven chunks give the events of find_events."""
-    _, _, stream, spotter = data
-    offline = spotter.find_events(stream.data)
+def _assert_online_equals_offline(spotter, recording):
+    """Frames fed in uneven chunks, then flush: the events of find_events."""
+    offline = spotter.find_events(recording)
     spotter.reset()
     parts, i = [], 0
     for size in [1, 7, 50, 3, 200, 33] * 100:
-        if i >= len(stream.data):
+        if i >= len(recording):
             break
-        parts.append(spotter.update(stream.data[i : i + size]))
+        parts.append(spotter.update(recording[i : i + size]))
         i += size
     parts.append(spotter.flush())
     online = pd.concat(parts, ignore_index=True)
     pd.testing.assert_frame_equal(
         online.sort_values("start").reset_index(drop=True), offline
     )
+
+
+def test_spotter_update_in_chunks_equals_find_events(data):
+    """Frames fed online in uneven chunks give the events of find_events."""
+    _, _, stream, spotter = data
+    _assert_online_equals_offline(spotter, stream.data)
 
 
 def test_spotter_latency_within_delay(data):
@@ -558,17 +563,7 @@ def test_spotter_train_shift_update_in_chunks_equals_find_events(data):
     """With shifted copies too, online updates give the events of find_events."""
     X, y, stream, _ = data
     spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.02), train_shift=0.5)
-    spotter.fit(X, y)
-    offline = spotter.find_events(stream.data)
-    spotter.reset()
-    parts = [
-        spotter.update(stream.data[i : i + 37]) for i in range(0, len(stream.data), 37)
-    ]
-    parts.append(spotter.flush())
-    online = pd.concat(parts, ignore_index=True)
-    pd.testing.assert_frame_equal(
-        online.sort_values("start").reset_index(drop=True), offline
-    )
+    _assert_online_equals_offline(spotter.fit(X, y), stream.data)
 
 
 def test_spotter_saved_before_train_shift_finds_the_same_events(data):
