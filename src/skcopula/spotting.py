@@ -326,8 +326,10 @@ class MotionSpotter(BaseEstimator):
         rejection, the classifier's thresholds were then set on held-out
         scores that saw each left-out motion's copies, far too tight; the
         spotter's cut on the unknown score, ``unknown_cut_``, is set instead
-        on motions held out with their copies (five folds of whole motions,
-        five more fits of the classifier). None trains on the motions alone.
+        on motions held out with their copies (up to five folds of whole
+        motions, as many more fits of the classifier). Without rejection
+        the copies only train the classifier. None trains on the motions
+        alone.
         Better on sets of fixed-length motions, worse on others (the user
         guide's measurements), hence off by default.
 
