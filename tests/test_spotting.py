@@ -19,6 +19,27 @@ def _motion(rng, k, n):
     )
 
 
+def _training_idle(X, y):
+    """Idle examples cut from a stream of the training motions (another seed)."""
+    train_stream = make_stream(X, y, random_state=1)
+    return idle_windows(
+        train_stream.data, train_stream.events, [50, 60, 70], 30, random_state=0
+    )
+
+
+def _documented_unknown(model, W):
+    """Class scores and OpenSetClassifier's documented unknown score, every class.
+
+    ``S`` are the template distances of the windows ``W``; the unknown score
+    is ``(S - o) / (th - o)``, or ``1 + (S - th) / d`` with the location rule.
+    """
+    S = model.estimator_.transform(W)
+    if model.threshold_rule_ == "location":
+        return S, 1 + (S - model.thresholds_) / model.class_scales_
+    o = model.score_offset_
+    return S, (S - o) / (model.thresholds_ - o)
+
+
 @pytest.fixture(scope="module")
 def data():
     rng = np.random.default_rng(0)
@@ -31,10 +52,7 @@ def data():
     ]
     y_test = np.repeat(np.array(["a", "b", "c"]), 3)
     stream = make_stream(test, y_test, random_state=0)
-    train_stream = make_stream(X, y, random_state=1)
-    idle = idle_windows(
-        train_stream.data, train_stream.events, [50, 60, 70], 30, random_state=0
-    )
+    idle = _training_idle(X, y)
     spotter = MotionSpotter(CopulaRecognizer(reject_rate=0.02)).fit(X, y, idle=idle)
     return X, y, stream, spotter
 
@@ -299,10 +317,7 @@ def test_spotter_idle_margin_is_the_smaller_margin(data):
     from skcopula import CopulaTemplateClassifier, OpenSetClassifier
 
     X, y, stream, _ = data
-    train_stream = make_stream(X, y, random_state=1)
-    idle = idle_windows(
-        train_stream.data, train_stream.events, [50, 60, 70], 30, random_state=0
-    )
+    idle = _training_idle(X, y)
     open_set = OpenSetClassifier(CopulaTemplateClassifier(), reject_rate=0.1)
     for idle_margin in (True, False):
         spotter = MotionSpotter(open_set, idle_margin=idle_margin)
@@ -313,12 +328,7 @@ def test_spotter_idle_margin_is_the_smaller_margin(data):
         W = [
             stream.data[s:e] for s, e in zip(found["start"], found["end"], strict=True)
         ]
-        S = model.estimator_.transform(W)  # distances to the class templates
-        if model.threshold_rule_ == "location":
-            u = 1 + (S - model.thresholds_) / model.class_scales_
-        else:
-            o = model.score_offset_
-            u = (S - o) / (model.thresholds_ - o)
+        S, u = _documented_unknown(model, W)
         c = S.argmin(axis=1)
         assert model.classes_[c].tolist() == found["label"].tolist()
         own = u[np.arange(len(c)), c]
@@ -342,10 +352,7 @@ def test_spotter_idle_margin_drops_windows_closer_to_idle(data):
     from skcopula import CopulaTemplateClassifier, OpenSetClassifier
 
     X, y, stream, _ = data
-    train_stream = make_stream(X, y, random_state=1)
-    idle = idle_windows(
-        train_stream.data, train_stream.events, [50, 60, 70], 30, random_state=0
-    )
+    idle = _training_idle(X, y)
     open_set = OpenSetClassifier(CopulaTemplateClassifier(), reject_rate=0.1)
     n = len(stream.data)
     closer_to_idle = {}
@@ -361,12 +368,7 @@ def test_spotter_idle_margin_drops_windows_closer_to_idle(data):
         ):
             starts = np.arange(0, n - L + 1, hop)
             W = [stream.data[s : s + L] for s in starts]
-            S = model.estimator_.transform(W)
-            if model.threshold_rule_ == "location":
-                u = 1 + (S - model.thresholds_) / model.class_scales_
-            else:
-                o = model.score_offset_
-                u = (S - o) / (model.thresholds_ - o)
+            S, u = _documented_unknown(model, W)
             for s, row, c in zip(
                 starts.tolist(), u, S.argmin(axis=1).tolist(), strict=True
             ):
@@ -509,19 +511,9 @@ def test_spotter_train_shift_cut_from_motions_held_out_with_their_copies(data):
     from skcopula import CopulaTemplateClassifier, OpenSetClassifier
 
     X, y, stream, _ = data
-    train_stream = make_stream(X, y, random_state=1)
-    idle = idle_windows(
-        train_stream.data, train_stream.events, [50, 60, 70], 30, random_state=0
-    )
+    idle = _training_idle(X, y)
     open_set = OpenSetClassifier(CopulaTemplateClassifier(), reject_rate=0.1)
     spotter = MotionSpotter(open_set, train_shift=0.5).fit(X, y, idle=idle)
-
-    def unknown(model, W):
-        S = model.estimator_.transform(W)
-        if model.threshold_rule_ == "location":
-            return S, 1 + (S - model.thresholds_) / model.class_scales_
-        o = model.score_offset_
-        return S, (S - o) / (model.thresholds_ - o)
 
     copies = [_held(m, int(0.5 * 0.2 * len(m))) for m in X]
     held = []
@@ -534,7 +526,7 @@ def test_spotter_train_shift_cut_from_motions_held_out_with_their_copies(data):
         model = clone(open_set).fit(W, np.array(labels))
         V = [X[i] for i in test] + [c for i in test for c in copies[i]]
         own = list(y[test]) + [y[i] for i in test for _ in range(2)]
-        u = unknown(model, V)[1]
+        u = _documented_unknown(model, V)[1]
         held.extend(u[np.arange(len(V)), np.searchsorted(model.classes_, own)])
     cut = np.quantile(held, 0.9, method="weibull")
     np.testing.assert_allclose(spotter.unknown_cut_, cut, rtol=1e-12)
@@ -543,7 +535,7 @@ def test_spotter_train_shift_cut_from_motions_held_out_with_their_copies(data):
     found = spotter.find_events(stream.data)
     assert len(found) >= 3
     W = [stream.data[s:e] for s, e in zip(found["start"], found["end"], strict=True)]
-    S, u = unknown(spotter.classifier_, W)
+    S, u = _documented_unknown(spotter.classifier_, W)
     c = S.argmin(axis=1)
     own = u[np.arange(len(c)), c]
     idle_column = spotter.classifier_.classes_.tolist().index(spotter.idle_label_)
@@ -554,7 +546,7 @@ def test_spotter_train_shift_cut_from_motions_held_out_with_their_copies(data):
     spotter.set_params(idle_margin=False).fit(X, y, idle=idle)
     found = spotter.find_events(stream.data)
     W = [stream.data[s:e] for s, e in zip(found["start"], found["end"], strict=True)]
-    S, u = unknown(spotter.classifier_, W)
+    S, u = _documented_unknown(spotter.classifier_, W)
     own = u[np.arange(len(W)), S.argmin(axis=1)]
     np.testing.assert_allclose(found["score"], cut - own, rtol=1e-9, atol=1e-12)
 
