@@ -545,13 +545,12 @@ class CopulaRecognizer(
         y_index = np.searchsorted(self.classes_, y)
         if hasattr(vote, "neighbour_table_"):
             order = np.argsort(y_index, kind="stable")
-            table = (F[order] - vote.mean_) * vote.neighbour_weights_
+            table = vote._neighbour_rows(F[order])
             if not np.allclose(table, vote.neighbour_table_, rtol=1e-7, atol=1e-9):
                 return False
         if not hasattr(vote, "templates_"):
             return True
-        G = (F - vote.mean_) * vote.weights_
-        means = weighted_templates(G, y_index, len(vote.templates_))
+        means = weighted_templates(vote._standardised(F), y_index, len(vote.templates_))
         return bool(np.allclose(means, vote.templates_, rtol=1e-7, atol=1e-9))
 
     def _standardised(self, F):

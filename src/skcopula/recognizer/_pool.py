@@ -163,8 +163,16 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
             loo += held_out
         return coef, intercept, loo
 
+    def _standardised(self, F):
+        """Features centred, every view weighted to the same mean square."""
+        return (F - self.mean_) * self.weights_
+
+    def _neighbour_rows(self, F):
+        """Features as the neighbour expert measures them (its table's rows)."""
+        return (F - self.mean_) * self.neighbour_weights_
+
     def _templates(self, F, y):
-        G = (F - self.mean_) * self.weights_
+        G = self._standardised(F)
         templates = weighted_templates(G, y, self.n_classes_)  # eq. 9
         loo = _squared_distances(G, templates)
         rows = np.arange(len(y))
@@ -179,10 +187,10 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
 
     def _neighbour(self, F, y, held):
         """Fit the neighbour expert; its held-out distances (self excluded)."""
-        G = (F - self.mean_) * self.weights_
+        G = self._standardised(F)
         self.neighbour_weights_ = self.weights_ * neighbour_weights(G, self.view_slices)
         order = np.argsort(y, kind="stable")
-        self.neighbour_table_ = (F[order] - self.mean_) * self.neighbour_weights_
+        self.neighbour_table_ = self._neighbour_rows(F[order])
         self.neighbour_starts_ = np.searchsorted(y[order], np.arange(self.n_classes_))
         loo = np.empty((len(y), self.n_classes_))
         loo[order] = neighbour_distances(
@@ -329,7 +337,7 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
             ridge = np.einsum("ij,kj->ik", F, self.ridge_coef_)
             parts.append((ridge + self.ridge_intercept_) / self.temperatures_["ridge"])
         if "template" in self.temperatures_:
-            G = (F - self.mean_) * self.weights_
+            G = self._standardised(F)
             t = self.templates_
             distances = (
                 np.einsum("ij,ij->i", G, G)[:, None]
@@ -339,9 +347,8 @@ class _PooledVote(ClassifierMixin, BaseEstimator):
             distances = np.maximum(distances, 0.0)
             parts.append(-distances / self.temperatures_["template"])
         if "neighbour" in self.temperatures_:
-            A = (F - self.mean_) * self.neighbour_weights_
             distances = neighbour_distances(
-                A, self.neighbour_table_, self.neighbour_starts_
+                self._neighbour_rows(F), self.neighbour_table_, self.neighbour_starts_
             )
             parts.append(-distances / self.temperatures_["neighbour"])
         return sum(parts) / len(parts)
