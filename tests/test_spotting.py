@@ -498,16 +498,14 @@ def test_spotter_train_shift_trains_on_shifted_copies(data):
 def test_spotter_train_shift_cut_from_motions_held_out_with_their_copies(data):
     """unknown_cut_ is the quantile of scores of motions held out with their copies.
 
-    Recomputed here from the documented procedure: stratified folds of whole
-    motions (sklearn's StratifiedKFold, in order), the idle examples in turn;
+    Recomputed here from the documented procedure: folds of whole motions,
+    the j-th motion of every class (and the j-th idle example) in fold j mod 5;
     every fold's motions and copies scored for their own class by the model
     fitted on the other folds, with OpenSetClassifier's documented unknown
     score; the ``1 - reject_rate`` quantile at Weibull's position. The
     events' scores are then the margins ``unknown_cut_ - u_c`` (at most the
     margin to idle).
     """
-    from sklearn.model_selection import StratifiedKFold
-
     from skcopula import CopulaTemplateClassifier, OpenSetClassifier
 
     X, y, stream, _ = data
@@ -517,8 +515,10 @@ def test_spotter_train_shift_cut_from_motions_held_out_with_their_copies(data):
 
     copies = [_held(m, int(0.5 * 0.2 * len(m))) for m in X]
     held = []
-    folds = list(StratifiedKFold(5).split(np.zeros(len(y)), y))
-    for f, (train, test) in enumerate(folds):
+    # the j-th motion of every class in fold j mod 5
+    fold = np.array([list(y[:i]).count(y[i]) % 5 for i in range(len(y))])
+    for f in range(5):
+        train, test = np.flatnonzero(fold != f), np.flatnonzero(fold == f)
         W = [X[i] for i in train] + [c for i in train for c in copies[i]]
         labels = list(y[train]) + [y[i] for i in train for _ in range(2)]
         W += [w for j, w in enumerate(idle) if j % 5 != f]

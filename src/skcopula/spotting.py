@@ -48,7 +48,6 @@ import numpy as np
 import pandas as pd
 from numpy.lib.stride_tricks import sliding_window_view
 from sklearn.base import BaseEstimator, clone
-from sklearn.model_selection import StratifiedKFold
 from sklearn.utils import check_random_state
 from sklearn.utils.validation import check_is_fitted
 
@@ -218,8 +217,9 @@ class _Training:
     def calibrated_cut(self, base, reject_rate, n_folds=5):
         """The cut of the unknown score: a quantile of held-out scores.
 
-        The motions are split into ``min(n_folds, smallest class)``
-        stratified folds (in order, no shuffling), the idle examples in turn;
+        The motions are split into ``min(n_folds, smallest class)`` folds,
+        the ``j``-th motion of every class (and the ``j``-th idle example)
+        in fold ``j mod k``;
         for every fold a clone of ``base`` is fitted on the other folds (the
         motions with their copies) and scores the fold's motions and copies,
         each for its own class. The cut is the ``1 - reject_rate`` quantile
@@ -232,10 +232,17 @@ class _Training:
         k = int(min(n_folds, counts.min()))
         if not reject_rate or k < 2:
             return 1.0
+        # The j-th motion of every class in fold j mod k (the idle examples
+        # likewise): every fold has motions from all along the training set,
+        # which is often ordered by session or subject.
+        fold = np.empty(len(self.y), dtype=np.intp)
+        for c in np.unique(self.y):
+            mine = np.flatnonzero(self.y == c)
+            fold[mine] = np.arange(len(mine)) % k
         idle_fold = np.arange(len(self.idle)) % k
         held = []
-        folds = StratifiedKFold(k).split(np.zeros(len(self.y)), self.y)
-        for f, (train, test) in enumerate(folds):
+        for f in range(k):
+            train, test = np.flatnonzero(fold != f), np.flatnonzero(fold == f)
             model = clone(base).fit(*self._set(train, np.flatnonzero(idle_fold != f)))
             X_test, y_test = self._set(test, [])
             with warnings.catch_warnings():
@@ -350,9 +357,10 @@ class MotionSpotter(BaseEstimator):
         thresholds, unless ``train_shift`` is set and the classifier
         rejects; then the ``1 - reject_rate`` quantile (Weibull's position)
         of the unknown scores, each for its own class, of the training
-        motions and their copies held out together in stratified folds
-        (``min(5, smallest class)`` of them, in order; the idle examples in
-        turn), each fold scored by the classifier fitted on the others.
+        motions and their copies held out together in ``k = min(5,
+        smallest class)`` folds (the ``j``-th motion of every class, and the
+        ``j``-th idle example, in fold ``j mod k``), each fold scored by the
+        classifier fitted on the others.
     n_features_in_ : int
         Number of channels.
     feature_names_in_ : ndarray of str
