@@ -185,6 +185,24 @@ def test_spotter_scales_from_training_lengths(data):
     assert spotter.delay_ == int(np.median(lengths)) // 2
 
 
+@pytest.mark.parametrize(
+    "lengths, expected",
+    [
+        # numpy's linear quantiles of 20..30 at 0.1, 0.3, ... sit on the
+        # 2nd, 4th, ... lengths: 21, 23, 25, 27, 29.
+        (list(range(20, 31)), [21, 23, 25, 27, 29]),
+        # Motions of one length: one window length.
+        ([30] * 8, [30]),
+    ],
+)
+def test_spotter_default_scales_are_five_deciles(lengths, expected):
+    """By default the windows are the 10, 30, 50, 70 and 90% training lengths."""
+    X = [np.zeros((n, 2)) for n in lengths]
+    y = np.array(["a", "b"] * (len(lengths) // 2) + ["a"] * (len(lengths) % 2))
+    spotter = MotionSpotter(_TableClassifier({}), activity_rate=None).fit(X, y)
+    assert spotter.scales_.tolist() == expected
+
+
 def test_spotter_idle_label_never_an_event(data):
     """The idle class trains the classifier but never labels an event."""
     _, _, stream, spotter = data

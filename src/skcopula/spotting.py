@@ -275,9 +275,9 @@ class MotionSpotter(BaseEstimator):
         (then every window of a suitable length is a candidate and only the
         suppression and the idle class keep the spotter quiet). None is
         ``CopulaRecognizer(reject_rate=0.02)``.
-    scales : sequence of float, default=(0.1, 0.5, 0.9)
+    scales : sequence of float, default=(0.1, 0.3, 0.5, 0.7, 0.9)
         Window lengths, as quantiles in [0, 1] of the training lengths (the
-        same lengths counted once).
+        same lengths counted once: motions of one length give one scale).
     stride : float, default=0.2
         Hop between the starts of consecutive windows, a fraction in (0, 1]
         of the window length (rounded down, at least one frame).
@@ -438,7 +438,7 @@ class MotionSpotter(BaseEstimator):
         self,
         classifier=None,
         *,
-        scales=(0.1, 0.5, 0.9),
+        scales=(0.1, 0.3, 0.5, 0.7, 0.9),
         stride=0.2,
         duration_tolerance=0.25,
         max_overlap=0.25,
