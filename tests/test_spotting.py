@@ -203,6 +203,60 @@ def test_spotter_default_scales_are_five_deciles(lengths, expected):
     assert spotter.scales_.tolist() == expected
 
 
+@pytest.mark.parametrize("label, length", [("a", 10), ("b", 20)])
+def test_spotter_duration_prior_refuses_windows_of_other_lengths(label, length):
+    """A window is a candidate only at a length its class's motions admit.
+
+    ``a`` trains on 10-frame motions, ``b`` on 20-frame ones; the windows
+    are 10 and 20 frames long and every one is labelled ``label``. The
+    duration ranges are ``[10 / 1.25, 10 * 1.25]`` and ``[16, 25]``, so
+    only the windows of the class's own length can become events.
+    """
+    X = [np.zeros((10, 2)), np.zeros((10, 2)), np.zeros((20, 2)), np.zeros((20, 2))]
+    y = np.array(["a", "a", "b", "b"])
+    spotter = MotionSpotter(
+        _TableClassifier({}, default=(label, 0.9)),
+        scales=(0.0, 1.0),
+        activity_rate=None,
+    ).fit(X, y)
+    assert spotter.scales_.tolist() == [10, 20]
+    recording = np.column_stack([np.arange(200.0), np.zeros(200)])
+    found = spotter.find_events(recording)
+    assert len(found) > 0
+    assert set(found["label"]) == {label}
+    assert set((found["end"] - found["start"]).tolist()) == {length}
+
+
+@pytest.mark.parametrize("label, found_any", [("still", True), ("busy", False)])
+def test_spotter_activity_gate_is_the_windows_class(label, found_any):
+    """The gate holds a window to the thresholds of the class it is labelled.
+
+    ``still`` motions move 0.1, ``busy`` ones 10 (sine waves over the
+    whole motion); a recording that moves 1 passes the least thresholds
+    (``still``'s), so windows labelled ``still`` can be events and those
+    labelled ``busy`` cannot.
+    """
+    t = np.linspace(0, 2 * np.pi, 30)
+
+    def wave(amplitude, phase=0.0):
+        return amplitude * np.column_stack([np.sin(t + phase), np.cos(t + phase)])
+
+    X = [wave(0.1, p) for p in (0, 0.1, 0.2)] + [wave(10.0, p) for p in (0, 0.1, 0.2)]
+    y = np.array(["still"] * 3 + ["busy"] * 3)
+    spotter = MotionSpotter(
+        _TableClassifier({}, default=(label, 0.9)), activity_segments=3
+    ).fit(X, y)
+    lows = spotter.activity_threshold_
+    assert (lows["still"] < lows["busy"]).all()
+    recording = np.tile(wave(1.0), (6, 1))
+    # Channel 0 is read as the start frame by the table classifier; every
+    # window gets the default label whatever it holds.
+    found = spotter.find_events(recording)
+    assert (len(found) > 0) is found_any
+    if found_any:
+        assert set(found["label"]) == {"still"}
+
+
 def test_spotter_idle_label_never_an_event(data):
     """The idle class trains the classifier but never labels an event."""
     _, _, stream, spotter = data

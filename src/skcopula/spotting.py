@@ -764,20 +764,39 @@ class MotionSpotter(BaseEstimator):
                 if starts.size == 0:
                     continue
             index, score, accepted = self._score_windows(W)
-            labels = self._classifier_classes[index]
-            for j, (s, lab, sc, ok) in enumerate(
-                zip(starts.tolist(), labels, score, accepted, strict=True)
-            ):
-                if not ok or (self.idle_label_ is not None and lab == self.idle_label_):
-                    continue
-                if self.activity_threshold_ is not None and not self._active(
-                    activity[j], lab
-                ):
-                    continue
-                lo, hi = self.duration_range_[lab]
-                if lo <= L <= hi:
-                    rows.append((s, s + L, lab, float(sc)))
+            # A candidate: accepted, of a class of motions whose durations
+            # admit L (never the idle class), and as active as that class.
+            admits, thresholds = self._class_filters(L)
+            keep = accepted & admits[index]
+            if thresholds is not None:
+                keep &= (activity >= thresholds[index]).all(axis=1)
+            labels = self._classifier_classes[index[keep]]
+            rows.extend(
+                (s, s + L, lab, sc)
+                for s, lab, sc in zip(
+                    starts[keep].tolist(), labels, score[keep].tolist(), strict=True
+                )
+            )
         return rows
+
+    def _class_filters(self, L):
+        """Per class of the classifier: does its duration range admit ``L``,
+        and the activity gate's thresholds (None without the gate).
+
+        The idle class admits no window; its thresholds row is never used.
+        """
+        classes = self._classifier_classes.tolist()
+        admits = np.zeros(len(classes), dtype=bool)
+        for i, c in enumerate(classes):
+            if c != self.idle_label_ and c in self.duration_range_:
+                lo, hi = self.duration_range_[c]
+                admits[i] = lo <= L <= hi
+        if self.activity_threshold_ is None:
+            return admits, None
+        thresholds = np.stack(
+            [self.activity_threshold_.get(c, self._activity_floor) for c in classes]
+        )
+        return admits, thresholds
 
     # ------------------------------------------------------------------
     # decoding
