@@ -553,18 +553,13 @@ class CopulaRecognizer(
         means = weighted_templates(vote._standardised(F), y_index, len(vote.templates_))
         return bool(np.allclose(means, vote.templates_, rtol=1e-7, atol=1e-9))
 
-    def _standardised(self, F):
-        """Features centred and every view weighted to the same mean square."""
-        state = self._unknown_state
-        return (F - state["mean"]) * state["weights"]
-
     def _fit_unknown(self, F, y):
         """Fit the unknown score on the training features; held-out scores."""
         vote = self.pipeline_[-1]
         y_index = np.searchsorted(self.classes_, y)
         n_classes = len(self.classes_)
-        self._unknown_state = {"mean": vote.mean_, "weights": vote.weights_}
-        mahalanobis = SharedCovariance(self._standardised(F), y_index)
+        self._unknown_state = {}
+        mahalanobis = SharedCovariance(vote._standardised(F), y_index)
         rows = np.arange(len(y_index))
         decision = -vote.loo_decision_[rows, y_index]
         decision = np.where(vote.held_out_, decision, np.nan)
@@ -628,7 +623,7 @@ class CopulaRecognizer(
             # distances a chunk at a time (matrix products).
             decision = vote.decision_function(F)
             distances = SharedCovariance.distances_of(
-                state["model"], self._standardised(F)
+                state["model"], vote._standardised(F)
             )
             unknown = (-decision - dl) / ds + (distances - ml) / ms
             return np.hstack([decision, unknown])
