@@ -207,7 +207,8 @@ def run_set(name, X, y, seed, args, novel):
         # hand (each at its own class's thresholds).
         gate = [
             spotter._active(
-                spotter._activity(np.asarray(X[i], dtype=np.float64)[None])[0], y[i]
+                spotter._activity(np.asarray(X[i], dtype=np.float64)[None])[0],
+                spotter.activity_threshold_[y[i]],
             )
             for i in test_known
         ]

@@ -244,12 +244,10 @@ class _Training:
         for f in range(k):
             train, test = np.flatnonzero(fold != f), np.flatnonzero(fold == f)
             model = clone(base).fit(*self._set(train, np.flatnonzero(idle_fold != f)))
+            # Motions in the form the model was fitted on (DataFrames with
+            # names): no warning about feature names to silence here.
             X_test, y_test = self._set(test, [])
-            with warnings.catch_warnings():
-                warnings.filterwarnings(
-                    "ignore", message="X does not have valid feature names"
-                )
-                ratio = MotionSpotter._rejection_piece(model)._unknown_matrix(X_test)[0]
+            ratio = MotionSpotter._rejection_piece(model)._unknown_matrix(X_test)[0]
             own = np.searchsorted(np.asarray(model.classes_), y_test)
             held.append(ratio[np.arange(len(own)), own])
         held = np.concatenate(held)
@@ -654,9 +652,13 @@ class MotionSpotter(BaseEstimator):
         ]
         return np.sort(np.stack(parts, axis=1), axis=1)[:, : self._gated_parts]
 
-    def _active(self, activity, label=None):
-        """Windows whose sorted part activities all reach the thresholds."""
-        t = self._activity_floor if label is None else self.activity_threshold_[label]
+    def _active(self, activity, thresholds=None):
+        """Windows whose sorted part activities all reach the thresholds.
+
+        ``thresholds`` broadcasts against ``activity`` (a class's, or one row
+        per window); None is the least over the classes.
+        """
+        t = self._activity_floor if thresholds is None else thresholds
         return (activity >= t).all(axis=-1)
 
     @staticmethod
@@ -769,7 +771,7 @@ class MotionSpotter(BaseEstimator):
             admits, thresholds = self._class_filters(L)
             keep = accepted & admits[index]
             if thresholds is not None:
-                keep &= (activity >= thresholds[index]).all(axis=1)
+                keep &= self._active(activity, thresholds[index])
             labels = self._classifier_classes[index[keep]]
             rows.extend(
                 (s, s + L, lab, sc)
@@ -788,7 +790,7 @@ class MotionSpotter(BaseEstimator):
         classes = self._classifier_classes.tolist()
         admits = np.zeros(len(classes), dtype=bool)
         for i, c in enumerate(classes):
-            if c != self.idle_label_ and c in self.duration_range_:
+            if c in self.duration_range_:  # the idle class is not
                 lo, hi = self.duration_range_[c]
                 admits[i] = lo <= L <= hi
         if self.activity_threshold_ is None:
