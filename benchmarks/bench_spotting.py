@@ -8,6 +8,7 @@ Run::
                                         [--spotter JSON] [--idle-model drift]
                                         [--no-idle] [--idle-count 1.0]
                                         [--idle-iou 0.25] [--idle-coverage 1.0]
+                                        [--hard-idle 8]
 
 On every development-panel set (``benchmarks/_peer_data.py``; an absent set
 is skipped), for each repeat ``r`` (seed ``r``): the motions of every class
@@ -18,7 +19,11 @@ stretches of 0.5-1.5 median motion lengths between motions, seeded). At most
 seeded; PenDigits has 10 992). Examples of "nothing" for the idle class are
 windows of a second stream made of the *training* motions (another seed),
 cut where no training motion is (:func:`skcopula.spotting.idle_windows`,
-as many as training motions, at the 10/50/90% training lengths).
+as many as training motions, at the 10/50/90% training lengths), and the
+hard ones (:func:`skcopula.spotting.hard_idle_windows`: the false alarms
+of clones of the spotter, each fitted on three folds of the training
+motions in four, on ``--hard-idle`` streams of the fourth; 0 leaves them
+out). The ``hard`` column is their number, a mean over the seeds.
 
 Methods, scored alike (:func:`skcopula.metrics.spotting_report`, IoU 0.5):
 
@@ -85,7 +90,7 @@ from sklearn.model_selection import StratifiedKFold  # noqa: E402
 from skcopula import CopulaRecognizer, MotionSpotter, OpenSetClassifier  # noqa: E402
 from skcopula.datasets import make_stream  # noqa: E402
 from skcopula.metrics import spotting_report  # noqa: E402
-from skcopula.spotting import idle_windows  # noqa: E402
+from skcopula.spotting import hard_idle_windows, idle_windows  # noqa: E402
 
 FRAME_RATE = 100.0
 
@@ -184,6 +189,26 @@ def run_set(name, X, y, seed, args, novel):
         max_coverage=args.idle_coverage,
         random_state=seed,
     )
+    spotter = MotionSpotter(
+        CopulaRecognizer(reject_rate=args.reject_rate),
+        stride=args.stride,
+        **args.spotter,
+    )
+    n_hard = 0
+    if args.hard_idle and not args.no_idle:
+        # Hard examples of nothing: the false alarms of clones of the
+        # spotter on streams of held-out training motions.
+        hard = hard_idle_windows(
+            spotter,
+            Xtr,
+            ytr,
+            idle,
+            n_streams=args.hard_idle,
+            max_iou=args.idle_iou,
+            max_coverage=args.hard_coverage,
+            random_state=seed,
+        )
+        idle, n_hard = idle + hard, len(hard)
     reference = CopulaRecognizer().fit(Xtr, ytr)
     closed = float(
         np.mean(reference.predict([X[i] for i in test_known]) == y[test_known])
@@ -191,17 +216,13 @@ def run_set(name, X, y, seed, args, novel):
     out = {"closed": closed, "minutes": len(stream.data) / FRAME_RATE / 60}
     median = float(np.median(lengths))
 
-    spotter = MotionSpotter(
-        CopulaRecognizer(reject_rate=args.reject_rate),
-        stride=args.stride,
-        **args.spotter,
-    )
     spotter.fit(Xtr, ytr, idle=None if args.no_idle else idle)
     found, _, seconds = _harness.timed(lambda: spotter.find_events(stream.data))
     report = spotting_report(
         stream.events, found, len(stream.data), frame_rate=FRAME_RATE
     )
     out["spotter"] = _row(report, found, stream, seconds, median)
+    out["spotter"]["hard"] = n_hard
     if spotter.activity_threshold_ is not None:
         # False rejection of the activity gate on the test motions cut by
         # hand (each at its own class's thresholds).
@@ -261,7 +282,7 @@ def table(results, novel):
     head += f"{'lat/med':>8}{'s/h':>7}{'peer F1':>9}{'peer FA':>8}"
     if novel:
         head += f"{'novel det.':>11}{'peer nov.':>10}"
-    head += f"{'gate FR':>8}"
+    head += f"{'gate FR':>8}{'hard':>6}"
     print(head)
     for name, runs in results.items():
 
@@ -284,6 +305,7 @@ def table(results, novel):
             line += f"{mean('peer', 'novel'):10.2f}" if has_peer else f"{'-':>10}"
         gated = [r["spotter"]["gate_fr"] for r in runs if "gate_fr" in r["spotter"]]
         line += f"{np.mean(gated):8.3f}" if gated else f"{'-':>8}"
+        line += f"{mean('spotter', 'hard'):6.1f}"
         print(line, flush=True)
 
 
@@ -328,6 +350,8 @@ def main(argv=None):
     parser.add_argument("--idle-coverage", type=float, default=1.0)
     parser.add_argument("--idle-count", type=float, default=1.0)
     parser.add_argument("--idle-iou", type=float, default=0.25)
+    parser.add_argument("--hard-idle", type=int, default=8)
+    parser.add_argument("--hard-coverage", type=float, default=1.0)
     parser.add_argument(
         "--idle-model", choices=("make_stream", "drift"), default="make_stream"
     )

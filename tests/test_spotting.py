@@ -8,8 +8,8 @@ from sklearn.exceptions import NotFittedError
 
 from skcopula import CopulaRecognizer, MotionSpotter
 from skcopula.datasets import make_stream
-from skcopula.metrics import event_scores, events_to_frames
-from skcopula.spotting import idle_windows
+from skcopula.metrics import event_scores, events_to_frames, false_alarms_per_minute
+from skcopula.spotting import hard_idle_windows, idle_windows
 
 
 def _motion(rng, k, n):
@@ -640,3 +640,159 @@ def test_spotter_saved_before_train_shift_finds_the_same_events(data):
     pd.testing.assert_frame_equal(
         state.find_events(stream.data), spotter.find_events(stream.data)
     )
+
+
+# ----------------------------------------------------------------------
+# hard_idle_windows
+
+
+def _two_classes(rng, n=8):
+    X = [_motion(rng, k, 50) for k in (0, 1) for _ in range(n)]
+    return X, np.repeat(np.array(["a", "b"]), n)
+
+
+def _loud_spotter():
+    """No rejection, no gate, no idle class: rest becomes events."""
+    return MotionSpotter(CopulaRecognizer(), activity_rate=None)
+
+
+@pytest.mark.parametrize("coverage", [1.0, 0.2])
+def test_hard_idle_windows_are_the_clones_false_alarms(monkeypatch, coverage):
+    """Every event of a clone that is off every motion (IoU < max_iou, at most
+    ``coverage`` of it on motions) and only those: the windows of the
+    recorded streams, checked by hand."""
+    import skcopula.spotting as spotting
+
+    rng = np.random.default_rng(3)
+    X, y = _two_classes(rng)
+    streams, found = [], []
+    make, find = spotting.make_stream, MotionSpotter.find_events
+
+    def recording_make(*args, **kwargs):
+        streams.append(make(*args, **kwargs))
+        return streams[-1]
+
+    def recording_find(self, recording):
+        found.append(find(self, recording))
+        return found[-1]
+
+    monkeypatch.setattr(spotting, "make_stream", recording_make)
+    monkeypatch.setattr(MotionSpotter, "find_events", recording_find)
+    hard = spotting.hard_idle_windows(
+        _loud_spotter(),
+        X,
+        y,
+        n_folds=2,
+        n_streams=2,
+        max_iou=0.3,
+        max_coverage=coverage,
+        random_state=0,
+    )
+    assert len(streams) == len(found) == 4
+    expected, off_iou = [], 0
+    for stream, events in zip(streams, found, strict=True):
+        for s, e in zip(events.start, events.end, strict=True):
+            ious, on = [], 0
+            for a, b in zip(stream.events.start, stream.events.end, strict=True):
+                inter = max(0, min(b, e) - max(a, s))
+                ious.append(inter / ((b - a) + (e - s) - inter))
+                on += inter
+            off_iou += max(ious) < 0.3
+            if max(ious) < 0.3 and on <= coverage * (e - s):
+                expected.append(np.asarray(stream.data)[s:e])
+    assert len(expected) > 0
+    if coverage < 1:
+        assert len(expected) < off_iou  # the coverage refuses some
+    assert len(hard) == len(expected)
+    for w, x in zip(hard, expected, strict=True):
+        np.testing.assert_array_equal(w, x)
+
+
+def test_idle_windows_coverage_bounds_the_frames_on_events():
+    """Five 10-frame events 2 frames apart: a 60-frame window over them has
+    an IoU of 1/6 with each; at most half its frames may be on events."""
+    rec = np.arange(400.0)[:, None]
+    starts = np.arange(100, 160, 12)
+    ev = pd.DataFrame({"start": starts, "end": starts + 10, "label": "a"})
+
+    def on_events(w):
+        s = int(w[0, 0])
+        pairs = zip(ev.start, ev.end, strict=True)
+        return sum(max(0, min(b, s + 60) - max(a, s)) for a, b in pairs)
+
+    loose = idle_windows(rec, ev, [60], 300, max_iou=0.25, random_state=0)
+    tight = idle_windows(
+        rec, ev, [60], 300, max_iou=0.25, max_coverage=0.5, random_state=0
+    )
+    assert max(on_events(w) for w in loose) > 30
+    assert max(on_events(w) for w in tight) <= 30
+
+
+def test_hard_idle_windows_quiet_the_spotter():
+    """Trained on its hard windows, a loud spotter raises fewer false alarms on
+    a new stream."""
+    rng = np.random.default_rng(4)
+    X, y = _two_classes(rng)
+    test, y_test = _two_classes(rng, 4)
+    stream = make_stream(test, y_test, random_state=9)
+    hard = hard_idle_windows(_loud_spotter(), X, y, n_streams=2, random_state=0)
+    assert len(hard) > 0
+
+    def false_alarms(spotter):
+        found = spotter.find_events(stream.data)
+        return false_alarms_per_minute(stream.events, found, len(stream.data))
+
+    before = false_alarms(_loud_spotter().fit(X, y))
+    after = false_alarms(_loud_spotter().fit(X, y, idle=hard))
+    assert after < before
+
+
+def test_hard_idle_windows_leave_the_spotter_alone_and_repeat():
+    rng = np.random.default_rng(5)
+    X, y = _two_classes(rng)
+    spotter = _loud_spotter()
+    a = hard_idle_windows(spotter, X, y, n_folds=2, n_streams=1, random_state=1)
+    b = hard_idle_windows(spotter, X, y, n_folds=2, n_streams=1, random_state=1)
+    assert not hasattr(spotter, "classifier_")
+    assert len(a) == len(b) > 0
+    for u, v in zip(a, b, strict=True):
+        np.testing.assert_array_equal(u, v)
+    assert {len(w) for w in a} == {50}  # the one window length
+
+
+def test_hard_idle_windows_keep_channel_names():
+    rng = np.random.default_rng(5)
+    X, y = _two_classes(rng)
+    named = [pd.DataFrame(m, columns=["x", "y", "z"]) for m in X]
+    hard = hard_idle_windows(_loud_spotter(), named, y, n_folds=2, random_state=1)
+    assert hard and all(list(w.columns) == ["x", "y", "z"] for w in hard)
+    _loud_spotter().fit(named, y, idle=hard)  # no feature-name warning
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"n_folds": 1}, "n_folds must be an integer >= 2"),
+        ({"n_folds": 2.0}, "n_folds must be an integer >= 2"),
+        ({"n_streams": 0}, "n_streams must be an integer >= 1"),
+        ({"n_streams": True}, "n_streams must be an integer >= 1"),
+        ({"max_iou": 0}, r"max_iou must be a number in \(0, 1\]"),
+        ({"max_iou": 1.5}, r"max_iou must be a number in \(0, 1\]"),
+        ({"max_coverage": -0.1}, r"max_coverage must be a number in \[0, 1\]"),
+        ({"max_coverage": np.nan}, r"max_coverage must be a number in \[0, 1\]"),
+    ],
+)
+def test_hard_idle_windows_refuse_bad_parameters(kwargs, message):
+    rng = np.random.default_rng(5)
+    X, y = _two_classes(rng, 2)
+    with pytest.raises(ValueError, match=message):
+        hard_idle_windows(_loud_spotter(), X, y, **kwargs)
+
+
+def test_hard_idle_windows_refuse_what_is_no_spotter_or_too_few_motions():
+    rng = np.random.default_rng(5)
+    X, y = _two_classes(rng, 1)
+    with pytest.raises(TypeError, match="spotter must be a MotionSpotter"):
+        hard_idle_windows(CopulaRecognizer(), X, y)
+    with pytest.raises(ValueError, match="a class with at least 2 motions"):
+        hard_idle_windows(_loud_spotter(), X, y)

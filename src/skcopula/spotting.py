@@ -48,19 +48,21 @@ import numpy as np
 import pandas as pd
 from numpy.lib.stride_tricks import sliding_window_view
 from sklearn.base import BaseEstimator, clone
+from sklearn.model_selection import StratifiedKFold
 from sklearn.utils import check_random_state
 from sklearn.utils.validation import check_is_fitted
 
 from ._labels import check_sequence_labels
 from ._pipelines import final_estimator
-from ._sequences import motion_lengths, validate_motions
+from ._sequences import check_motions, motion_lengths, validate_motions
 from ._unknown import resolve_unknown_label
+from .datasets._streams import make_stream
 from .metrics import events_to_frames
 from .metrics._events import _iou
 from .recognizer import CopulaRecognizer
 from .rejection import OpenSetClassifier
 
-__all__ = ["EVENT_COLUMNS", "MotionSpotter", "idle_windows"]
+__all__ = ["EVENT_COLUMNS", "MotionSpotter", "hard_idle_windows", "idle_windows"]
 
 #: Columns of an events table, in order.
 EVENT_COLUMNS = ("start", "end", "label", "score")
@@ -137,14 +139,171 @@ def idle_windows(
         if len(values) < L:
             continue
         s = int(rng.randint(0, len(values) - L + 1))
-        inter = np.maximum(np.minimum(ends, s + L) - np.maximum(starts, s), 0)
-        union = (ends - starts) + L - inter
-        if starts.size and (
-            (inter / union).max() >= max_iou or inter.sum() > max_coverage * L
-        ):
+        if not _off_events(
+            np.array([s]), np.array([s + L]), starts, ends, max_iou, max_coverage
+        )[0]:
             continue
         out.append(values[s : s + L].copy())
     return out
+
+
+def _off_events(s, e, starts, ends, max_iou, max_coverage):
+    """Which windows ``[s, e)`` are off every event ``[starts, ends)``.
+
+    Off: an intersection over union below ``max_iou`` with each event, and
+    at most ``max_coverage`` of the window's frames on the events together.
+    Every window is off when there is no event.
+    """
+    if not len(starts):
+        return np.ones(len(s), dtype=bool)
+    inter = np.minimum(e[:, None], ends[None, :]) - np.maximum(
+        s[:, None], starts[None, :]
+    )
+    inter = np.maximum(inter, 0)
+    union = (e - s)[:, None] + (ends - starts)[None, :] - inter
+    iou = (inter / union).max(axis=1, initial=0.0)
+    return (iou < max_iou) & (inter.sum(axis=1) <= max_coverage * (e - s))
+
+
+def hard_idle_windows(
+    spotter,
+    X,
+    y,
+    idle=None,
+    *,
+    n_folds=4,
+    n_streams=8,
+    max_iou=0.25,
+    max_coverage=1.0,
+    random_state=None,
+):
+    """Windows of rest that a spotter takes for motions: hard examples of "nothing".
+
+    The training motions are cut into ``n_folds`` stratified folds. For
+    each fold, a clone of ``spotter`` is fitted on the other folds (with
+    ``idle``) and finds the events of ``n_streams`` recordings made of the
+    fold's motions by :func:`~skcopula.datasets.make_stream` (rest between
+    them, each stream seeded anew). Every event whose intersection over
+    union with each motion of its stream is below ``max_iou`` is a false
+    alarm (the criterion of :func:`idle_windows`), and its frames are one
+    window. Fitting the spotter on ``idle`` plus these windows trains its
+    idle class on the rest it mistakes for motions: the hard negatives of a
+    detector trained by bootstrapping. Random idle windows rarely hit them,
+    since a false alarm is a rare window.
+
+    The rest is :func:`~skcopula.datasets.make_stream`'s (the last frame of a
+    motion held, a smooth move to the next one's first frame, held, with
+    jitter): that assumption about what lies between motions is the one
+    the benchmark's idle examples make too (see the user guide).
+
+    Parameters
+    ----------
+    spotter : MotionSpotter
+        An unfitted (or fitted: it is cloned) spotter with the parameters to
+        be used.
+    X : collection of motions
+        The segmented training motions (as for :meth:`MotionSpotter.fit`).
+    y : array-like of shape (n_motions,)
+        Their labels.
+    idle : collection of motions or None, default=None
+        The examples of "nothing" the clones train on (as for
+        :meth:`MotionSpotter.fit`).
+    n_folds : int, default=4
+        Folds of the motions, at least 2 (stratified, shuffled; at most the
+        size of the largest class).
+    n_streams : int, default=8
+        Recordings made of each fold's motions, at least 1.
+    max_iou : float, default=0.25
+        An event whose intersection over union with every motion of its
+        recording is below this, in (0, 1], is a false alarm.
+    max_coverage : float, default=1.0
+        Largest fraction of a false alarm's frames on motions (all of them
+        together), in [0, 1], as in :func:`idle_windows`: an event between
+        two close motions can have a small intersection over union with
+        each and still be mostly motion.
+    random_state : int, RandomState instance or None, default=None
+        Seeds the folds and the recordings.
+
+    Returns
+    -------
+    windows : list of ndarray
+        Each ``(length, n_channels)``, a length of the spotter's window
+        scales; empty when no clone raised a false alarm.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from skcopula import CopulaRecognizer
+    >>> from skcopula.spotting import MotionSpotter, hard_idle_windows
+    >>> rng = np.random.default_rng(0)
+    >>> def motion(k, n=40):
+    ...     t = np.linspace(0, 1, n)[:, None]
+    ...     return np.sin(2 * np.pi * (k + 1) * t + [0, 1]) + 0.05 * rng.normal(size=(n, 2))
+    >>> X = [motion(k) for k in (0, 1) for _ in range(8)]
+    >>> y = np.repeat(["a", "b"], 8)
+    >>> # No rejection, no gate, no idle class: rest is taken for motions.
+    >>> spotter = MotionSpotter(CopulaRecognizer(), activity_rate=None)
+    >>> hard = hard_idle_windows(spotter, X, y, n_streams=2, random_state=0)
+    >>> len(hard) > 0, {w.shape for w in hard}
+    (True, {(40, 2)})
+    """
+    if not isinstance(spotter, MotionSpotter):
+        raise TypeError(
+            f"spotter must be a MotionSpotter; got {type(spotter).__name__}."
+        )
+    for name, value, low in (("n_folds", n_folds, 2), ("n_streams", n_streams, 1)):
+        if not isinstance(value, Integral) or isinstance(value, bool) or value < low:
+            raise ValueError(f"{name} must be an integer >= {low}; got {value!r}.")
+    if not (_finite_number(max_iou) and 0 < max_iou <= 1):
+        raise ValueError(f"max_iou must be a number in (0, 1]; got {max_iou!r}.")
+    if not (_finite_number(max_coverage) and 0 <= max_coverage <= 1):
+        raise ValueError(
+            f"max_coverage must be a number in [0, 1]; got {max_coverage!r}."
+        )
+    motions, columns = check_motions(X)
+    y = check_sequence_labels(y, len(motions))
+    if columns is not None:
+        # The clones train on named motions: their folds and windows keep
+        # the names (and the channels are matched by them).
+        motions = [pd.DataFrame(m, columns=list(columns)) for m in motions]
+    counts = np.unique(y, return_counts=True)[1]
+    k = int(min(n_folds, counts.max()))
+    if k < 2:
+        raise ValueError(
+            "hard_idle_windows needs a class with at least 2 motions to hold "
+            f"motions out; the largest class has {int(counts.max())}."
+        )
+    rng = check_random_state(random_state)
+    folds = StratifiedKFold(k, shuffle=True, random_state=rng.randint(2**31))
+    # A class smaller than the folds leaves some folds without it: the clone
+    # of such a fold simply does not know the class.
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", "The least populated class", UserWarning)
+        splits = list(folds.split(np.zeros(len(y)), y))
+    hard = []
+    for train, test in splits:
+        clone_ = clone(spotter).fit([motions[i] for i in train], y[train], idle=idle)
+        for _ in range(n_streams):
+            stream = make_stream(
+                [motions[i] for i in test], y[test], random_state=rng.randint(2**31)
+            )
+            events = clone_.find_events(stream.data)
+            s = events["start"].to_numpy()
+            e = events["end"].to_numpy()
+            true = stream.events
+            false = _off_events(
+                s,
+                e,
+                true["start"].to_numpy(),
+                true["end"].to_numpy(),
+                max_iou,
+                max_coverage,
+            )
+            hard.extend(
+                stream.data[a:b].copy()
+                for a, b in zip(s[false].tolist(), e[false].tolist(), strict=True)
+            )
+    return hard
 
 
 def _shifted(motion, shift):
