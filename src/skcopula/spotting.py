@@ -56,7 +56,7 @@ from ._labels import check_sequence_labels
 from ._pipelines import final_estimator
 from ._sequences import check_motions, motion_lengths, validate_motions
 from ._unknown import resolve_unknown_label
-from .datasets._streams import make_stream
+from .datasets import make_stream
 from .metrics import events_to_frames
 from .metrics._events import _iou
 from .recognizer import CopulaRecognizer
