@@ -1,5 +1,7 @@
 """MotionSpotter: events of whole recordings, online and offline, and its errors."""
 
+import warnings
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -766,7 +768,9 @@ def test_hard_idle_windows_keep_channel_names():
     named = [pd.DataFrame(m, columns=["x", "y", "z"]) for m in X]
     hard = hard_idle_windows(_loud_spotter(), named, y, n_folds=2, random_state=1)
     assert hard and all(list(w.columns) == ["x", "y", "z"] for w in hard)
-    _loud_spotter().fit(named, y, idle=hard)  # no feature-name warning
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no feature-name warning either
+        _loud_spotter().fit(named, y, idle=hard)
 
 
 @pytest.mark.parametrize(
