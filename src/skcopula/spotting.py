@@ -58,7 +58,7 @@ from ._sequences import check_motions, motion_lengths, validate_motions
 from ._unknown import resolve_unknown_label
 from .datasets import make_stream
 from .metrics import events_to_frames
-from .metrics._events import _iou
+from .metrics._events import _intersection, _iou
 from .recognizer import CopulaRecognizer
 from .rejection import OpenSetClassifier
 
@@ -156,12 +156,8 @@ def _off_events(s, e, starts, ends, max_iou, max_coverage):
     """
     if not len(starts):
         return np.ones(len(s), dtype=bool)
-    inter = np.minimum(e[:, None], ends[None, :]) - np.maximum(
-        s[:, None], starts[None, :]
-    )
-    inter = np.maximum(inter, 0)
-    union = (e - s)[:, None] + (ends - starts)[None, :] - inter
-    iou = (inter / union).max(axis=1, initial=0.0)
+    inter = _intersection(s, e, starts, ends)
+    iou = _iou(s, e, starts, ends, inter).max(axis=1)
     return (iou < max_iou) & (inter.sum(axis=1) <= max_coverage * (e - s))
 
 
@@ -226,9 +222,10 @@ def hard_idle_windows(
 
     Returns
     -------
-    windows : list of ndarray
-        Each ``(length, n_channels)``, a length of the spotter's window
-        scales; empty when no clone raised a false alarm.
+    windows : list of ndarray or DataFrame
+        Each ``(length, n_channels)``, a window length of the clone that
+        raised it (a DataFrame with the motions' column names when they had
+        them); empty when no clone raised a false alarm.
 
     Examples
     --------

@@ -132,10 +132,19 @@ def _known(events):
     return np.ones(len(np.asarray(events["start"])), dtype=bool)
 
 
-def _iou(s1, e1, s2, e2):
-    """Intersection over union of every pair of frame ranges, (n1, n2)."""
+def _intersection(s1, e1, s2, e2):
+    """Frames shared by every pair of frame ranges, (n1, n2)."""
     inter = np.minimum(e1[:, None], e2[None, :]) - np.maximum(s1[:, None], s2[None, :])
-    inter = np.maximum(inter, 0)
+    return np.maximum(inter, 0)
+
+
+def _iou(s1, e1, s2, e2, inter=None):
+    """Intersection over union of every pair of frame ranges, (n1, n2).
+
+    ``inter`` is their :func:`_intersection` when the caller has it already.
+    """
+    if inter is None:
+        inter = _intersection(s1, e1, s2, e2)
     union = (e1 - s1)[:, None] + (e2 - s2)[None, :] - inter
     return inter / union
 
